@@ -1,0 +1,290 @@
+#!/usr/bin/env python3
+"""dem2d report assembler: results.json -> figures (gnuplot) -> index.html + report.md.
+
+Usage (from anywhere):
+    python3 reports/make_report.py REPORT_DIR
+
+Reads REPORT_DIR/results.json (written by the C++ validation runner; schema below,
+validated by results_schema.py), renders every figure with gnuplot into
+REPORT_DIR/figures/, and writes REPORT_DIR/index.html (self-contained page, inline
+CSS, no external resources) and REPORT_DIR/report.md (same content, GitHub Markdown).
+
+Exit status: 0 when the report was written -- also when checks FAIL, the report shows
+the failures; 1 when results.json is missing or malformed, or a figure cannot be drawn.
+Python 3 standard library only.
+
+Gnuplot convention (also in reports/figures/README.md)
+-------------------------------------------------------
+For each entry of "figures" the assembler runs, with cwd = REPORT_DIR:
+
+    gnuplot -e "datadir='<abs REPORT_DIR/<data>>'; outfile='<abs REPORT_DIR/figures/<name>.png>'" \
+            reports/figures/preamble.gp <script>
+
+* <script> is the figure's "script", a path relative to the repo root (the parent of
+  the reports/ folder holding this file); <data> is its "data", a folder relative to
+  REPORT_DIR.  <name> is the figure id made file-safe ("a.b c" -> "a-b_c").
+* preamble.gp sets the terminal (pngcairo, 900x600), `set output outfile`, grid, key
+  and the line-style palette.  A figure script must NOT set terminal or output; it
+  reads its files as  datadir.'/file.csv'  and just plots.
+* A figure fails (exit 1, figure named, gnuplot's stderr shown) when gnuplot exits
+  non-zero, times out, or leaves no non-empty PNG behind.
+
+results.json schema, in short (every key required unless marked optional):
+    title, generated_utc, profile, solver{version, git, build},
+    sections[{id, title, text}]                 text: blank line = new paragraph
+    checks[{id, section, case, kind, title, measured, reference, unit, tolerance,
+            tolerance_mode, error, pass, verdict, reference_source, tolerance_source,
+            notes (optional)}]
+    figures[{id, section, case, title, caption, script, data}]
+    provenance (optional) [flat objects, shown as one table]
+"""
+
+import argparse
+import math
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import report_html
+import report_markdown
+from results_schema import ResultsError, is_number, load_results
+
+REPO_ROOT = Path(__file__).resolve().parent.parent
+PREAMBLE = REPO_ROOT / "reports" / "figures" / "preamble.gp"
+GNUPLOT_TIMEOUT_S = 120
+
+# verdict -> CSS colour class (the Markdown writer uses the same keys for its badges).
+VERDICT_CLASS = {"pass": "pass", "fail": "fail", "differs from the paper": "differ", "info": "info"}
+
+
+class ReportError(Exception):
+    """Anything that stops the report from being written (exit 1)."""
+
+
+# ---------------------------------------------------------------- figures
+
+def file_safe(name):
+    """Figure/anchor id -> file- and URL-safe name: dots become '-', other odd chars '_'."""
+    return re.sub(r"[^A-Za-z0-9_-]", "_", name.replace(".", "-"))
+
+
+def gnuplot_quote(text):
+    """Quote a string for gnuplot: single quotes, an inner ' is doubled."""
+    return "'" + text.replace("'", "''") + "'"
+
+
+def render_figure(fig, report_dir, png):
+    """Run gnuplot for one figure; raise ReportError naming the figure on failure."""
+    script = REPO_ROOT / fig["script"]  # an absolute "script" stays absolute
+    datadir = (report_dir / fig["data"]).resolve()
+    where = f'figure "{fig["id"]}"'
+    if not script.is_file():
+        raise ReportError(f"{where}: script not found: {script}")
+    if not datadir.is_dir():
+        raise ReportError(f"{where}: data folder not found: {datadir}")
+    if png.exists():
+        png.unlink()  # so a stale PNG from an earlier run cannot pass for a new one
+    variables = f"datadir={gnuplot_quote(str(datadir))}; outfile={gnuplot_quote(str(png))}"
+    cmd = ["gnuplot", "-e", variables, str(PREAMBLE), str(script)]
+    try:
+        run = subprocess.run(cmd, cwd=report_dir, stdin=subprocess.DEVNULL,
+                             capture_output=True, text=True, timeout=GNUPLOT_TIMEOUT_S)
+    except FileNotFoundError:
+        raise ReportError("gnuplot not found on PATH (Debian: apt-get install gnuplot-nox)")
+    except subprocess.TimeoutExpired:
+        raise ReportError(f"{where}: gnuplot did not finish within {GNUPLOT_TIMEOUT_S} s "
+                          f"(script {script})")
+    stderr = run.stderr.strip()
+    if run.returncode != 0 or not png.is_file() or png.stat().st_size == 0:
+        reason = (f"gnuplot exited with status {run.returncode}" if run.returncode
+                  else "gnuplot wrote no PNG")
+        png.unlink(missing_ok=True)  # no half-drawn image left behind
+        raise ReportError(f"{where}: {reason} (script {script})\n"
+                          f"--- gnuplot stderr ---\n{stderr or '(empty)'}")
+    if stderr:  # warnings (e.g. skipped lines) do not fail the report, but are shown
+        print(f"{where}: gnuplot said:\n{stderr}", file=sys.stderr)
+
+
+def render_figures(results, report_dir):
+    """Render every figure; return {figure id: PNG path relative to REPORT_DIR}."""
+    out_dir = report_dir / "figures"
+    out_dir.mkdir(exist_ok=True)
+    names, failures = {}, []
+    for fig in results["figures"]:
+        name = file_safe(fig["id"]) + ".png"
+        if name in names.values():
+            raise ReportError(f'figure "{fig["id"]}": its file name {name} clashes with '
+                              "another figure id")
+        names[fig["id"]] = "figures/" + name
+        try:
+            render_figure(fig, report_dir, (out_dir / name).resolve())
+        except ReportError as e:  # keep going: report every broken figure at once
+            failures.append(str(e))
+    if failures:
+        raise ReportError("\n\n".join(failures))
+    return names
+
+
+# ---------------------------------------------------------------- formatting
+
+def format_number(x):
+    """4 significant digits; scientific when |x| < 1e-3 or >= 1e5; trailing zeros dropped."""
+    if not math.isfinite(x):
+        return str(x)  # nan, inf, -inf
+    if x == 0:
+        return "0"
+    mantissa, exponent = f"{x:.3e}".split("e")
+    exponent = int(exponent)
+    if abs(x) < 1e-3 or abs(float(f"{x:.3e}")) >= 1e5:
+        return f"{_strip_zeros(mantissa)}e{exponent}"
+    return _strip_zeros(f"{float(f'{x:.3e}'):.{max(0, 3 - exponent)}f}")
+
+
+def _strip_zeros(text):
+    return text.rstrip("0").rstrip(".") if "." in text else text
+
+
+def format_value(value):
+    """Any JSON value as display text; null -> an em dash."""
+    if value is None:
+        return "\u2014"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if is_number(value):
+        return format_number(value)
+    if isinstance(value, list):
+        return "[" + ", ".join(format_value(v) for v in value) + "]"
+    return str(value)
+
+
+def format_tolerance(check):
+    """Tolerance with its mode, e.g. '<= 0.005 (relative)', '[1, 2] (band)'."""
+    mode, tol = check["tolerance_mode"], check["tolerance"]
+    if tol is None or mode == "info":
+        return f"\u2014 ({mode})"
+    prefix = {"relative": "\u2264 ", "absolute": "\u2264 ", "at_most": "\u2264 ",
+              "at_least": "\u2265 "}.get(mode, "")
+    if mode == "band" and is_number(tol):
+        prefix = "\u00b1 "
+    return f"{prefix}{format_value(tol)} ({mode.replace('_', ' ')})"
+
+
+# ---------------------------------------------------------------- view model
+
+def check_row(check):
+    """One check as display strings (both writers render these unchanged, escaped)."""
+    verdict = str(check["verdict"])
+    return {
+        "id": check["id"], "anchor": "check-" + file_safe(check["id"]),
+        "section_anchor": "sec-" + file_safe(check["section"]),
+        "kind": check["kind"], "title": check["title"],
+        "measured": format_value(check["measured"]),
+        "reference": format_value(check["reference"]),
+        "unit": check["unit"] or "", "tolerance": format_tolerance(check),
+        "error": format_value(check["error"]),
+        "verdict": verdict, "verdict_class": VERDICT_CLASS.get(verdict, "other"),
+        "reference_source": check["reference_source"] or "",
+        "tolerance_source": check["tolerance_source"] or "",
+        "notes": check.get("notes") or "",
+    }
+
+
+def section_ids(results):
+    """Listed sections in order, then sections only named by checks/figures."""
+    ids = [s["id"] for s in results["sections"]]
+    for item in results["checks"] + results["figures"]:
+        if item["section"] not in ids:
+            ids.append(item["section"])
+    return ids
+
+
+def summary(rows):
+    counts = {c: sum(r["verdict_class"] == c for r in rows) for c in VERDICT_CLASS.values()}
+    counts["other"] = sum(r["verdict_class"] == "other" for r in rows)
+    text = (f"{len(rows)} checks: {counts['pass']} pass, {counts['fail']} fail, "
+            f"{counts['differ']} differ from the paper, {counts['info']} info")
+    if counts["other"]:
+        text += f", {counts['other']} with another verdict"
+    return counts, text
+
+
+def provenance_table(provenance):
+    """Flat dicts -> (columns, rows); "case" first, then keys in first-seen order."""
+    if not provenance:
+        return None
+    columns = []
+    for entry in provenance:
+        columns += [k for k in entry if k not in columns]
+    if "case" in columns:
+        columns.insert(0, columns.pop(columns.index("case")))
+    rows = [[format_value(entry.get(c)) for c in columns] for entry in provenance]
+    return {"columns": columns, "rows": rows}
+
+
+def build_view(results, figure_files):
+    """Everything the writers need, in display order, as plain (unescaped) strings."""
+    rows = [check_row(c) for c in results["checks"]]
+    listed = {s["id"]: s for s in results["sections"]}
+    sections = []
+    for sid in section_ids(results):
+        text = listed.get(sid, {}).get("text") or ""
+        sections.append({
+            "id": sid, "anchor": "sec-" + file_safe(sid),
+            "title": listed.get(sid, {}).get("title") or sid,
+            "paragraphs": [p.strip() for p in re.split(r"\n\s*\n", text) if p.strip()],
+            "checks": [r for r, c in zip(rows, results["checks"]) if c["section"] == sid],
+            "figures": [{"id": f["id"], "anchor": "fig-" + file_safe(f["id"]),
+                         "title": f["title"], "caption": f["caption"], "case": f["case"],
+                         "src": figure_files[f["id"]]}
+                        for f in results["figures"] if f["section"] == sid],
+        })
+    counts, text = summary(rows)
+    solver = results["solver"]
+    return {
+        "title": results["title"], "generated_utc": results["generated_utc"],
+        "solver": f'{solver["version"]} (git {solver["git"]}, {solver["build"]} build)',
+        "profile": results["profile"], "counts": counts, "summary": text,
+        "checks": rows, "sections": sections,
+        "provenance": provenance_table(results.get("provenance")),
+    }
+
+
+# ---------------------------------------------------------------- main
+
+def write_text(path, text):
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(path)  # atomic: a reader never sees half a page
+
+
+def make_report(report_dir):
+    """Assemble the report in report_dir; return the path of index.html."""
+    if not report_dir.is_dir():
+        raise ReportError(f"{report_dir}: no such directory")
+    for old in ("index.html", "report.md"):  # never leave a stale report behind a failure
+        (report_dir / old).unlink(missing_ok=True)
+    results = load_results(report_dir / "results.json")
+    view = build_view(results, render_figures(results, report_dir))
+    write_text(report_dir / "report.md", report_markdown.render(view))
+    index = report_dir / "index.html"
+    write_text(index, report_html.render(view))
+    return index
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("report_dir", metavar="REPORT_DIR",
+                        help="folder holding results.json and the data/ it names")
+    args = parser.parse_args(argv)
+    try:
+        index = make_report(Path(args.report_dir).resolve())
+    except (ResultsError, ReportError) as e:
+        print(f"make_report: error: {e}", file=sys.stderr)
+        return 1
+    print(index)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,156 @@
+"""Render the report view (built by make_report.build_view) as one self-contained HTML page.
+
+Inline CSS only, no scripts, no external resources; the only links are to the PNGs
+in figures/ next to index.html.  Every piece of text from results.json goes through
+esc() -- nothing from the runner is trusted as markup.
+"""
+
+from html import escape
+
+CSS = """
+body { font-family: system-ui, -apple-system, "Segoe UI", "DejaVu Sans", sans-serif;
+       margin: 0 auto; max-width: 1200px; padding: 1em 2em 4em; color: #222;
+       line-height: 1.45; }
+h1 { margin-bottom: 0.2em; }
+h2 { border-bottom: 2px solid #ccc; padding-bottom: 0.2em; margin-top: 2em; }
+.meta { color: #555; margin: 0; }
+.summary { font-size: 1.15em; font-weight: 600; margin: 1em 0; }
+nav { background: #f6f6f6; border: 1px solid #ddd; padding: 0.5em 1.5em; }
+nav ul { margin: 0.3em 0; padding-left: 1.2em; }
+.scroll { overflow-x: auto; margin: 0.8em 0; }
+table { border-collapse: collapse; font-size: 0.9em; }
+th, td { border: 1px solid #ccc; padding: 0.3em 0.55em; text-align: left;
+         vertical-align: top; }
+th { background: #eee; }
+tr:nth-child(even) td { background: #fafafa; }
+td.num { text-align: right; font-family: "DejaVu Sans Mono", monospace; white-space: nowrap; }
+td.id { font-family: "DejaVu Sans Mono", monospace; font-size: 0.95em; }
+td.verdict { font-weight: 700; white-space: nowrap; text-align: center; }
+td.verdict.pass { background: #c8ecc9; color: #0b5d1e; }
+td.verdict.fail { background: #f7c6c5; color: #8b0000; }
+td.verdict.differ { background: #fde2b0; color: #7a4a00; }
+td.verdict.info, td.verdict.other { background: #e4e4e4; color: #444; }
+figure { margin: 1.5em 0; }
+figure img { max-width: 100%; height: auto; border: 1px solid #ddd; }
+figcaption { max-width: 900px; color: #333; }
+.small { color: #666; font-size: 0.85em; }
+"""
+
+# (header, row key, cell class) of the summary table and of the per-section tables.
+SUMMARY_COLUMNS = [
+    ("id", "id", "id"), ("kind", "kind", ""), ("title", "title", ""),
+    ("measured", "measured", "num"), ("reference", "reference", "num"),
+    ("unit", "unit", ""), ("tolerance", "tolerance", "num"), ("error", "error", "num"),
+    ("verdict", "verdict", "verdict"),
+]
+SECTION_COLUMNS = SUMMARY_COLUMNS + [
+    ("reference source", "reference_source", ""),
+    ("tolerance source", "tolerance_source", ""), ("notes", "notes", ""),
+]
+
+
+def esc(text):
+    return escape(str(text), quote=True)
+
+
+def plural(n, word):
+    return f"{n} {word}" if n == 1 else f"{n} {word}s"
+
+
+def render(view):
+    """The whole page as a string."""
+    parts = [
+        "<!DOCTYPE html>",
+        '<html lang="en">',
+        "<head>",
+        '<meta charset="utf-8">',
+        '<meta name="viewport" content="width=device-width, initial-scale=1">',
+        f"<title>{esc(view['title'])}</title>",
+        f"<style>{CSS}</style>",
+        "</head>",
+        "<body>",
+        header(view),
+        toc(view),
+        '<h2 id="summary">Summary of all checks</h2>',
+        checks_table(view["checks"], SUMMARY_COLUMNS, link_to_section=True),
+    ]
+    parts += [section(s) for s in view["sections"]]
+    if view["provenance"]:
+        parts.append(provenance(view["provenance"]))
+    parts += ["</body>", "</html>", ""]
+    return "\n".join(parts)
+
+
+def header(view):
+    return "\n".join([
+        f"<h1>{esc(view['title'])}</h1>",
+        f'<p class="meta">Generated {esc(view["generated_utc"])} &middot; '
+        f'solver {esc(view["solver"])} &middot; profile <b>{esc(view["profile"])}</b></p>',
+        f'<p class="summary">{esc(view["summary"])}</p>',
+    ])
+
+
+def toc(view):
+    """Table of contents: summary, each section (with its check/figure counts), provenance."""
+    items = ['<li><a href="#summary">Summary of all checks</a></li>']
+    for s in view["sections"]:
+        counts = (f'{plural(len(s["checks"]), "check")}, '
+                  f'{plural(len(s["figures"]), "figure")}')
+        items.append(f'<li><a href="#{s["anchor"]}">{esc(s["title"])}</a> '
+                     f'<span class="small">({counts})</span></li>')
+    if view["provenance"]:
+        items.append('<li><a href="#provenance">Provenance</a></li>')
+    return "<nav><b>Contents</b>\n<ul>\n" + "\n".join(items) + "\n</ul></nav>"
+
+
+def checks_table(rows, columns, link_to_section=False):
+    """A table of checks; the id cell links to the check's row in its section (summary)
+    or is that row's anchor (section tables)."""
+    if not rows:
+        return '<p class="small">No checks.</p>'
+    head = "".join(f"<th>{esc(h)}</th>" for h, _, _ in columns)
+    body = []
+    for r in rows:
+        cells = []
+        for _, key, cls in columns:
+            text = esc(r[key])
+            if key == "id" and link_to_section:
+                text = f'<a href="#{r["anchor"]}">{text}</a>'
+            if key == "verdict":
+                cls = f'verdict {r["verdict_class"]}'
+            cells.append(f'<td class="{cls}">{text}</td>' if cls else f"<td>{text}</td>")
+        row_id = "" if link_to_section else f' id="{r["anchor"]}"'
+        body.append(f"<tr{row_id}>" + "".join(cells) + "</tr>")
+    return ('<div class="scroll"><table>\n<thead><tr>' + head + "</tr></thead>\n<tbody>\n"
+            + "\n".join(body) + "\n</tbody></table></div>")
+
+
+def section(s):
+    parts = [f'<h2 id="{s["anchor"]}">{esc(s["title"])}</h2>']
+    parts += [f"<p>{esc(p)}</p>" for p in s["paragraphs"]]
+    if s["checks"]:
+        parts.append("<h3>Checks</h3>")
+        parts.append(checks_table(s["checks"], SECTION_COLUMNS))
+    if s["figures"]:
+        parts.append("<h3>Figures</h3>")
+    parts += [figure(f) for f in s["figures"]]
+    return "\n".join(parts)
+
+
+def figure(f):
+    return "\n".join([
+        f'<figure id="{f["anchor"]}">',
+        f'<img src="{esc(f["src"])}" alt="{esc(f["title"])}" width="900" height="600">',
+        f'<figcaption><b>{esc(f["title"])}.</b> {esc(f["caption"])}',
+        f'<br><span class="small">figure {esc(f["id"])} &middot; case {esc(f["case"])}</span>'
+        "</figcaption>",
+        "</figure>",
+    ])
+
+
+def provenance(table):
+    head = "".join(f"<th>{esc(c)}</th>" for c in table["columns"])
+    body = "\n".join("<tr>" + "".join(f"<td>{esc(v)}</td>" for v in row) + "</tr>"
+                     for row in table["rows"])
+    return ('<h2 id="provenance">Provenance</h2>\n<div class="scroll"><table>\n'
+            f"<thead><tr>{head}</tr></thead>\n<tbody>\n{body}\n</tbody></table></div>")
