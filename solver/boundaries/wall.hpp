@@ -1,0 +1,52 @@
+#pragma once
+// Rigid walls: an infinite flat line, or a horizontal periodic sawtooth (the paper's rough structure
+// surface, section IV: faces at +-alpha to the horizontal, period P; tooth height H = (P/2) tan alpha).
+// A wall moves with a prescribed velocity, or (motion = load) carries a constant external force and
+// is free along its normal with a given mass, the tangential velocity still prescribed.
+#include <string>
+
+#include "contact/contact_law.hpp"
+
+namespace dem2d {
+
+enum class WallShape { flat, sawtooth };
+enum class WallMotion { velocity, load };
+
+struct Wall {
+  std::string name;
+  WallShape shape = WallShape::flat;
+  // Reference point (moves with the wall), m. Flat: a point on the line. Sawtooth: a valley bottom.
+  double ox = 0, oy = 0;
+  // Flat: unit normal pointing to the side the discs are on. Sawtooth: (0, +1) teeth up, (0, -1) down.
+  double nx = 0, ny = 1;
+  // Sawtooth geometry
+  double period = 0, height = 0;  // m
+  int teeth = 0;                  // whole number of teeth across the periodic width
+  // Motion
+  WallMotion motion = WallMotion::velocity;
+  double vx = 0, vy = 0;          // m/s; for load motion the normal component evolves
+  double load_fx = 0, load_fy = 0;  // N, the constant external force (load motion)
+  double mass = 0;                // kg (load motion)
+  ContactLaw law;
+  // Force exerted by the discs on the wall at the current step, N.
+  double fx = 0, fy = 0;
+  // Cumulative displacement since the start, m.
+  double dx_total = 0, dy_total = 0;
+};
+
+// One touching feature of a wall: a face (interior point of a segment) or a convex vertex (tip).
+struct WallTouch {
+  int feature;      // face g -> 2g, tip vertex v -> 2v + 1 (indices modulo the tooth count)
+  double px, py;    // closest point on the wall, m
+  double dist;      // distance from the disc centre to that point, m
+};
+
+// All features within `reach` of the centre (cx, cy); returns how many (at most `max_out`).
+int wall_touches(const Wall& w, double periodic_width, double cx, double cy, double reach,
+                 WallTouch* out, int max_out);
+
+// Signed distance of a centre from the wall's envelope along its normal (flat: the line; sawtooth:
+// the tooth tips), m. Used to pick the discs that may touch the wall before the next rebuild.
+double wall_envelope_distance(const Wall& w, double cx, double cy);
+
+}  // namespace dem2d

@@ -1,0 +1,66 @@
+#pragma once
+// Verlet neighbour list built from a cell grid (O(N)), periodic in x when a width is given.
+//
+// A pair (i, j) is listed when |x_j - x_i| < r_i + r_j + skin (minimum image in x). The list stays
+// valid while no disc has moved more than skin / 2 since the build (the caller tracks a bound).
+// Each listed pair carries the tangential history xi of its contact; xi is zero while the discs do
+// not touch and survives rebuilds and re-sorting of the discs.
+//
+// On rebuild the discs may be re-sorted by cell (rows of cells, x fastest) so that neighbours sit
+// close in memory; `order()` then gives, for every new index, the old index.
+#include <cstdint>
+#include <vector>
+
+#include "core/discs.hpp"
+
+namespace dem2d {
+
+class NeighbourList {
+ public:
+  // periodic_width <= 0: not periodic.
+  void configure(double periodic_width, double skin, bool sort_discs);
+
+  // Rebuilds the list; re-sorts `discs` when configured to. Returns true if discs were re-sorted.
+  bool rebuild(Discs& discs);
+
+  // CSR half list: partners of disc i are partner[start[i] .. start[i+1]).
+  const std::vector<std::int32_t>& start() const { return start_; }
+  const std::vector<std::int32_t>& partner() const { return partner_; }
+  std::vector<double>& history() { return xi_; }
+  const std::vector<double>& history() const { return xi_; }
+  std::size_t pair_count() const { return partner_.size(); }
+
+  // After a re-sorting rebuild: order()[new index] = old index.
+  const std::vector<std::int32_t>& order() const { return order_; }
+  const std::vector<std::int32_t>& inverse_order() const { return inverse_; }
+
+  double skin() const { return skin_; }
+  double periodic_width() const { return width_; }
+  std::int64_t rebuild_count() const { return rebuilds_; }
+
+  // Restores a previously saved list (checkpoints): the pairs and their history, exactly.
+  void restore(std::vector<std::int32_t> start, std::vector<std::int32_t> partner, std::vector<double> xi);
+
+ private:
+  void sort_by_cell(Discs& discs);
+  void build_pairs(const Discs& discs);
+  void carry_history(bool resorted);
+
+  double width_ = 0, skin_ = 0;
+  bool sort_ = true;
+  std::int64_t rebuilds_ = 0;
+
+  // grid
+  double cell_ = 0, y0_ = 0, x0_ = 0;
+  int ncx_ = 1, ncy_ = 1;
+  std::vector<std::int32_t> cell_of_, cell_start_, order_, inverse_, counts_;
+
+  // list (current and the one it replaces, for history transfer)
+  std::vector<std::int32_t> start_, partner_, old_start_, old_partner_;
+  std::vector<double> xi_, old_xi_;
+  std::vector<double> scratch_d_;
+  std::vector<std::int32_t> scratch_i_;
+  std::vector<std::uint8_t> scratch_u8_;
+};
+
+}  // namespace dem2d

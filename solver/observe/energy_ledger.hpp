@@ -1,0 +1,30 @@
+#pragma once
+// Energy audit (DESIGN.md section 5: friction and damping dissipation kept separately).
+//   kinetic + elastic + friction + viscous = initial + external work   (up to O(dt) truncation)
+// kinetic uses whole-step velocities v_n = v_{n-1/2} + a_n dt / 2; elastic sums kn delta^2/2 +
+// kt xi^2/2 over contacts and bonds; external work counts prescribed wall motion (trapezoidal in the
+// wall force), constant loads on load-controlled walls and gravity.
+
+namespace dem2d {
+
+struct EnergyLedger {
+  double initial = 0;         // kinetic + elastic at t = 0, J
+  double friction = 0;        // sum |ft| d_delta_s over extra-cluster contacts (once per contact), J
+  double viscous = 0;         // dashpots, J
+  double external = 0;        // work done on the system, J
+  // Measured at the last observation:
+  double kinetic = 0, elastic = 0;
+
+  double residual() const { return kinetic + elastic + friction + viscous - initial - external; }
+  double scale() const;       // the magnitude the residual is compared with
+  double relative_residual() const { return residual() / scale(); }
+};
+
+inline double EnergyLedger::scale() const {
+  const double a = initial > 0 ? initial : -initial;
+  const double b = external > 0 ? external : -external;
+  const double s = a + b;
+  return s > 1e-300 ? s : 1e-300;
+}
+
+}  // namespace dem2d

@@ -1,0 +1,1 @@
+# validation cases are added here
