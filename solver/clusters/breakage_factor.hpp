@@ -7,8 +7,8 @@ namespace dem2d::clusters {
 // A grain: one cluster or one free disc, with its mass and minimum caliper width (its "minimum
 // diameter" D_i of Eq. 5).
 struct Grain {
-    double mass_kg = 0.0;
-    double min_caliper_m = 0.0;
+  double mass_kg = 0.0;
+  double min_caliper_m = 0.0;
 };
 
 // The paper's D50, Eq. 5: D50 = sum(m_i D_i) / sum(m_i), the mass-weighted MEAN of the minimum
@@ -17,8 +17,8 @@ struct Grain {
 double paper_d50(const std::vector<Grain>& grains);
 
 // The true mass median size. Grains are grouped by size into distinct sizes D_1 < ... < D_m; the
-// cumulative mass curve F(D_k) = (mass of grains of size <= D_k) / (total mass) is drawn through the
-// points (D_k, F(D_k)) joined by straight lines, as a sieve gradation curve. The median is the
+// cumulative mass curve F(D_k) = (mass of grains of size <= D_k) / (total mass) is drawn through
+// the points (D_k, F(D_k)) joined by straight lines, as a sieve gradation curve. The median is the
 // smallest D on that polyline with F = 0.5 (linear interpolation between the bracketing points);
 // when F(D_1) >= 0.5 it is D_1.
 double mass_median_size(const std::vector<Grain>& grains);

@@ -10,10 +10,10 @@ namespace dem2d::clusters {
 
 // One cluster shape. Discs are equal; centres are in units of the disc diameter d.
 struct ClusterType {
-    std::string name;
-    double disc_diameter_m = 0.0;                 // Table 2 (C5B: the C5A diameter, DESIGN.md)
-    std::vector<Eigen::Vector2d> centres_d;       // index = local number - 1
-    std::vector<std::pair<int, int>> bonds;       // touching pairs (i < j), 0-based local indices
+  std::string name;
+  double disc_diameter_m = 0.0;            // Table 2 (C5B: the C5A diameter, DESIGN.md)
+  std::vector<Eigen::Vector2d> centres_d;  // index = local number - 1
+  std::vector<std::pair<int, int>> bonds;  // touching pairs (i < j), 0-based local indices
 };
 
 // Two discs of a catalogue type are bonded when their centres are one diameter apart within this
@@ -36,7 +36,8 @@ std::vector<std::pair<int, int>> touching_pairs(const std::vector<Eigen::Vector2
 Eigen::Vector2d centroid_d(const ClusterType& type);
 
 // Disc centres in metres of the type scaled by size_scale (disc diameter = disc_diameter_m *
-// size_scale), with the centroid of the centres at centre_m, rotated counter-clockwise by angle_rad.
+// size_scale), with the centroid of the centres at centre_m, rotated counter-clockwise by
+// angle_rad.
 std::vector<Eigen::Vector2d> place(const ClusterType& type, double size_scale,
                                    const Eigen::Vector2d& centre_m, double angle_rad);
 

@@ -35,24 +35,24 @@ inline const char* const untabulated_type_name = "untabulated";
 // local-number order (index = local number - 1), their reference centres and radii in any one
 // length unit (catalogue units of d or placed metres), and the bonds that remain (0-based pairs).
 struct ClusterShape {
-    std::string type_name;
-    std::vector<Eigen::Vector2d> centres;
-    std::vector<double> radii;
-    std::vector<std::pair<int, int>> bonds;
+  std::string type_name;
+  std::vector<Eigen::Vector2d> centres;
+  std::vector<double> radii;
+  std::vector<std::pair<int, int>> bonds;
 };
 
 // A fragment that stays a cluster. `discs` are indices into the input shape's discs, ordered by
 // the fragment type's local numbering when tabulated (ascending when "untabulated").
 struct Fragment {
-    std::string type_name;
-    std::vector<int> discs;
+  std::string type_name;
+  std::vector<int> discs;
 };
 
 // Fragments listed by their smallest disc; free discs ascending. Every input disc is in exactly one
 // fragment or free.
 struct DeclusterResult {
-    std::vector<Fragment> fragments;
-    std::vector<int> free_discs;
+  std::vector<Fragment> fragments;
+  std::vector<int> free_discs;
 };
 
 // The intact catalogue type as a shape: centres in units of d, radii 0.5, all bonds.
@@ -65,7 +65,8 @@ ClusterShape fragment_shape(const ClusterShape& parent, const Fragment& fragment
 // The numbering that maps `type` onto the sub-assembly `discs` of a bond graph: result[k] is the
 // disc playing local number k+1. Brute force over permutations (types have <= 7 discs); of several
 // automorphic numberings the lexicographically smallest is returned. nullopt when not isomorphic.
-std::optional<std::vector<int>> match_numbering(const ClusterType& type, const std::vector<int>& discs,
+std::optional<std::vector<int>> match_numbering(const ClusterType& type,
+                                                const std::vector<int>& discs,
                                                 const std::vector<std::pair<int, int>>& bonds);
 
 // Rigidity mode. All discs of `broken` (0-based) are removed at once, then the maximal rigid

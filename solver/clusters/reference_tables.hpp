@@ -8,26 +8,26 @@ namespace dem2d::clusters {
 
 // One row of Table 1 of Jensen et al. (2001): what remains when one disc of a type breaks off.
 struct Table1Row {
-    std::string type;
-    int breaking_disc = 0;                    // 1-based local number
-    int singles = 0;                          // free discs, the breaking one included
-    std::map<std::string, int> fragments;     // fragment type -> count (zero counts omitted)
+  std::string type;
+  int breaking_disc = 0;                 // 1-based local number
+  int singles = 0;                       // free discs, the breaking one included
+  std::map<std::string, int> fragments;  // fragment type -> count (zero counts omitted)
 };
 
 struct DeclusteringTable {
-    std::string source;                       // file it was read from
-    std::vector<std::string> fragment_types;  // the "Declustering Scheme" columns after "singles"
-    std::vector<Table1Row> rows;
+  std::string source;                       // file it was read from
+  std::vector<std::string> fragment_types;  // the "Declustering Scheme" columns after "singles"
+  std::vector<Table1Row> rows;
 
-    // The row for (type, 1-based breaking disc); nullptr when the table has none.
-    const Table1Row* find(const std::string& type, int breaking_disc) const;
-    // True when the table has at least one row for this type.
-    bool covers(const std::string& type) const;
+  // The row for (type, 1-based breaking disc); nullptr when the table has none.
+  const Table1Row* find(const std::string& type, int breaking_disc) const;
+  // True when the table has at least one row for this type.
+  bool covers(const std::string& type) const;
 };
 
 struct DiscDiameterRow {
-    std::string type;
-    double disc_diameter_m = 0.0;
+  std::string type;
+  double disc_diameter_m = 0.0;
 };
 
 // reference_data/table1_declustering.csv: header `type,breaking_disc,singles,<fragment types...>`,

@@ -37,12 +37,12 @@ bool is_rigid(const std::vector<Eigen::Vector2d>& centres, const std::vector<dou
 //
 // They are disjoint: if rigid sets A and B share disc k, every motion allowed by A's and B's bonds
 // moves A rigidly and B rigidly, and both rigid motions are fixed by disc k's (ux, uy, theta)
-// (theta is the rotation, u_k fixes the translation), so they are the same motion and A u B is rigid.
-// A rigid set is connected in the bond graph, so each connected component is searched on its own,
-// largest subsets first; a component of more than max_discs_per_rigidity_component discs throws
-// std::length_error.
-std::vector<std::vector<int>> maximal_rigid_fragments(const std::vector<Eigen::Vector2d>& centres,
-                                                      const std::vector<double>& radii,
-                                                      const std::vector<std::pair<int, int>>& bonds);
+// (theta is the rotation, u_k fixes the translation), so they are the same motion and A u B is
+// rigid. A rigid set is connected in the bond graph, so each connected component is searched on its
+// own, largest subsets first; a component of more than max_discs_per_rigidity_component discs
+// throws std::length_error.
+std::vector<std::vector<int>> maximal_rigid_fragments(
+    const std::vector<Eigen::Vector2d>& centres, const std::vector<double>& radii,
+    const std::vector<std::pair<int, int>>& bonds);
 
 }  // namespace dem2d::clusters
