@@ -5,7 +5,7 @@
 namespace dem2d {
 
 void Discs::resize(std::size_t n) {
-  for (auto* v : {&x, &y, &theta, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass,
+  for (auto* v : {&x, &y, &theta, &vx, &vy, &omega, &radius, &mass, &inv_mass,
                   &inv_inertia, &sliding_work})
     v->resize(n, 0.0);
   x_image.resize(n, 0);

@@ -1,7 +1,8 @@
 #pragma once
 // Disc state, structure-of-arrays (flat arrays; the hot loops stream over them).
 // A disc of radius r and out-of-plane thickness t has V = pi r^2 t, m = rho V, I = m r^2 / 2
-// (DESIGN.md section 2). Velocities are stored at half steps (central difference, see integrator.hpp).
+// (DESIGN.md section 2). Velocities are stored at half steps (central difference, sim/simulation.hpp);
+// the forces live with the simulation (packed per disc for the hot loop).
 #include <cstdint>
 #include <vector>
 
@@ -11,7 +12,6 @@ struct Discs {
   // kinematics
   std::vector<double> x, y, theta;      // m, m, rad (x wrapped into [0, W) when periodic)
   std::vector<double> vx, vy, omega;    // m/s, m/s, rad/s at t - dt/2
-  std::vector<double> fx, fy, torque;   // N, N, N m at t
   std::vector<std::int32_t> x_image;    // periodic image count: unwrapped x = x + x_image * W
   // properties
   std::vector<double> radius, mass, inv_mass, inv_inertia;

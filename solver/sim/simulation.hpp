@@ -1,9 +1,15 @@
 #pragma once
 // A simulation assembled from only the parts a scene names: discs always; walls, bonds, gravity and
-// the periodic seam only when present. One step of explicit central difference (DESIGN.md sec. 2):
-//   v_{n+1/2} = v_{n-1/2} + (F_n / m + g) dt,   x_{n+1} = x_n + v_{n+1/2} dt   (same for theta, omega)
-//   F_{n+1} from x_{n+1} and, for the dashpots, v_{n+1/2}.
-// After step() the arrays hold x_{n+1}, v_{n+1/2} and F_{n+1}.
+// the periodic seam only when present.
+//
+// Time integration: explicit central difference (DESIGN.md sec. 2; leapfrog form)
+//   v_{n+1/2} = v_{n-1/2} + (F_n / m + g) dt,   x_{n+1} = x_n + v_{n+1/2} dt   (theta, omega alike)
+// with F_n computed from x_n and, for the dashpots, v_{n-1/2}.
+//
+// One step computes F_n (walls, bonds, then the disc-disc pass) and then kicks and drifts every disc
+// to x_{n+1}. An observation at step n (energies, whole-step velocities, outputs) needs F_n:
+// observe() computes it without moving the discs, and the next step reuses it, so observing never
+// changes a trajectory.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -43,60 +49,81 @@ class Simulation {
   SimulationSettings settings;
   EnergyLedger ledger;
 
-  // Builds the neighbour list, computes F_0 and sets v_{-1/2} = v_0 - a_0 dt / 2.
+  // Builds the neighbour list, computes F_0 (from x_0, v_0) and sets v_{-1/2} = v_0 - a_0 dt / 2.
   void initialise();
   void step();
   // Advances up to n steps; stops early at a blow-up (returns false).
   bool advance(std::int64_t n);
 
+  // Makes the current step observable: computes F_n if not yet done, updates `discs` and the
+  // ledger's kinetic and elastic energy. Call before reading forces or whole-step velocities.
+  void observe();
+
   std::int64_t step_count() const { return step_; }
   double time() const { return time_; }
   const BlowUp& blow_up() const { return blow_up_; }
 
-  // Kinetic and elastic energy now (whole-step velocities); also stores them in the ledger.
-  void measure_energy();
-  double kinetic_energy() const;
+  // Valid after observe(): whole-step velocities and forces of disc i.
+  double vx_now(std::size_t i) const { return discs.vx[i] + 0.5 * settings.dt * (force_[i].fx * discs.inv_mass[i] + settings.gx); }
+  double vy_now(std::size_t i) const { return discs.vy[i] + 0.5 * settings.dt * (force_[i].fy * discs.inv_mass[i] + settings.gy); }
+  double omega_now(std::size_t i) const { return discs.omega[i] + 0.5 * settings.dt * force_[i].tq * discs.inv_inertia[i]; }
+  double fx(std::size_t i) const { return force_[i].fx; }
+  double fy(std::size_t i) const { return force_[i].fy; }
+  double torque(std::size_t i) const { return force_[i].tq; }
+  double kinetic_energy() const;  // whole-step velocities (after observe())
   double elastic_energy() const;
-  // Whole-step velocity of disc i.
-  double vx_now(std::size_t i) const { return discs.vx[i] + 0.5 * settings.dt * (discs.fx[i] * discs.inv_mass[i] + settings.gx); }
-  double vy_now(std::size_t i) const { return discs.vy[i] + 0.5 * settings.dt * (discs.fy[i] * discs.inv_mass[i] + settings.gy); }
-  double omega_now(std::size_t i) const { return discs.omega[i] + 0.5 * settings.dt * discs.torque[i] * discs.inv_inertia[i]; }
+  std::size_t contact_count() const;  // touching disc-disc pairs plus disc-wall features
 
-  std::size_t contact_count() const;         // touching disc-disc and disc-wall pairs now
   const NeighbourList& neighbours() const { return nlist_; }
   std::int64_t rebuilds() const { return nlist_.rebuild_count(); }
   // index_of_id()[id] = current index of the disc with that persistent id
   const std::vector<std::int32_t>& index_of_id() const { return index_of_id_; }
 
  private:
+  // One 64-byte record of kinematics per disc for the hot loop (a partner costs one cache line) and
+  // one 32-byte force accumulator. While stepping these are the truth; `discs` is synced on demand.
+  struct alignas(64) PackedState { double x, y, vx, vy, om, r, im, theta; };
+  struct alignas(32) PackedForce { double fx = 0, fy = 0, tq = 0, pad = 0; };
+
   void rebuild();
-  void kick_drift();
+  double kinetic_energy_of_initial_velocities() const;
+  void pack_state();
+  void sync_discs();
   void compute_forces();
-  template <bool Periodic> void disc_disc_forces();
+  template <bool Periodic> void disc_forces();
+  template <bool Periodic, bool Gravity> void kick_drift();
   void wall_forces();
+  void move_walls();
   void bond_forces();
-  void account_wall_work();
+  void after_kick();
   void check_energy();
   void flag(const std::string& what);
+
+  std::vector<PackedState> packed_;
+  std::vector<PackedForce> force_;
+  bool forces_ready_ = false;  // F_n of the current step is in force_
+  bool soa_stale_ = false;     // `discs` kinematics older than packed_
 
   NeighbourList nlist_;
   std::int64_t step_ = 0;
   double time_ = 0;
-  double disp_bound_ = 0;   // bound on disc displacement since the last rebuild, m
-  double force_dt_ = 0;           // dt of the history increments (0 for F_0)
-  std::int64_t force_stamp_ = 0;  // step index of the forces being computed
+  double disp_bound_ = 0;      // bound on disc displacement since the last rebuild, m
+  double force_dt_ = 0;        // dt of the history increments (0 for F_0)
+  // Collected by the kick of this step:
+  double vmax2_ = 0, finite_probe_ = 0, gravity_power_ = 0;
   BlowUp blow_up_;
-  double overlap_limit_ratio_ = 0;
   std::int32_t bad_i_ = -1, bad_j_ = -1;
   std::vector<std::int32_t> index_of_id_;
 
-  // Wall contacts: candidates per wall, and up to kSlots tangential histories per disc.
+  // Wall contacts: candidates per wall, and up to kSlots tangential histories per disc, each tagged
+  // with the step it was last touched at (a history not touched at the previous step has ended).
   static constexpr int kSlots = 4;
   std::vector<std::vector<std::int32_t>> wall_candidates_;
   std::vector<std::int32_t> slot_key_;
   std::vector<std::int64_t> slot_stamp_;
   std::vector<double> slot_xi_;
-  std::vector<double> wall_fx_prev_, wall_fy_prev_;
+  std::vector<double> wall_fx_prev_, wall_fy_prev_;  // F at the previous step (trapezoidal work)
+  std::vector<double> wall_vx_drift_, wall_vy_drift_;  // velocity of the last drift
 };
 
 }  // namespace dem2d

@@ -1,0 +1,88 @@
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "bench/bench_scene.hpp"
+#include "io/disc_state_csv.hpp"
+#include "io/json.hpp"
+#include "io/text_file.hpp"
+
+namespace dem2d {
+
+int command_bench(const std::vector<std::string>& args) {
+  std::vector<int> sizes = {700, 2700, 10800};
+  long steps = 20000;
+  std::string state, json_path, write_state;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    auto value = [&]() -> std::string {
+      if (k + 1 >= args.size()) throw UsageError("bench: " + a + " needs a value");
+      return args[++k];
+    };
+    if (a == "--n") {
+      sizes.clear();
+      std::stringstream ss(value());
+      std::string item;
+      while (std::getline(ss, item, ',')) sizes.push_back(std::stoi(item));
+    } else if (a == "--steps") {
+      steps = std::stol(value());
+      if (steps < 1) throw UsageError("bench: --steps must be positive");
+    } else if (a == "--state") {
+      state = value();
+    } else if (a == "--json") {
+      json_path = value();
+    } else if (a == "--write-state") {
+      write_state = value();
+    } else {
+      throw UsageError("bench: unexpected argument '" + a + "'");
+    }
+  }
+  std::vector<bench::BenchTiming> results;
+  std::vector<double> widths;
+  if (!state.empty()) sizes = {0};
+  for (int n : sizes) {
+    bench::BenchSpec spec;
+    Simulation sim;
+    if (!state.empty()) {
+      sim = bench::bench_from_state(state, spec);
+      sim.advance(2000);  // let the walls' forces settle into the state
+    } else {
+      spec.discs = n;
+      spec.width = bench::bench_width(n);
+      sim = bench::prepare_bench_packing(spec, true);
+      if (!write_state.empty()) {
+        std::filesystem::create_directories(write_state);
+        std::map<std::string, std::string> meta;
+        meta["periodic_width_m"] = Json::number(spec.width);
+        meta["wall bottom y_m"] = Json::number(sim.walls[0].oy);
+        meta["wall top y_m"] = Json::number(sim.walls[1].oy);
+        meta["bench"] = "dem2d bench settled and sheared packing; law kn = kt = 1.2e6 N/m, mu = 0.4, zeta = 0.05, rho 2650, t 1 mm";
+        const std::string path = (std::filesystem::path(write_state) / ("bench_state_N" + std::to_string(n) + ".csv")).string();
+        write_file_atomic(path, disc_state_csv(sim, meta));
+        std::fprintf(stderr, "bench: settled state written to %s\n", path.c_str());
+      }
+    }
+    const bench::BenchTiming t = bench::time_steps(sim, steps);
+    std::printf("N = %6d  width = %5.2f mm  steps = %ld  cpu = %.3f s  particle-steps/s = %.2f M  contacts/disc = %.2f  rebuilds = %ld\n",
+                t.discs, sim.settings.periodic_width * 1e3, t.steps, t.cpu_s, t.particle_steps_per_s / 1e6, t.contacts_per_disc,
+                t.rebuilds);
+    std::fflush(stdout);
+    results.push_back(t);
+    widths.push_back(sim.settings.periodic_width);
+  }
+  Json j;
+  j.begin_object().field("benchmark", "dem2d bench").begin_array("results");
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const auto& t = results[k];
+    j.begin_object().field("discs", t.discs).field("width_m", widths[k]).field("steps", t.steps).field("cpu_s", t.cpu_s);
+    j.field("particle_steps_per_s", t.particle_steps_per_s).field("contacts_per_disc", t.contacts_per_disc);
+    j.field("neighbour_rebuilds", t.rebuilds).end_object();
+  }
+  j.end_array().end_object();
+  std::fputs(j.str().c_str(), stdout);
+  if (!json_path.empty()) write_file_atomic(json_path, j.str());
+  return 0;
+}
+
+}  // namespace dem2d

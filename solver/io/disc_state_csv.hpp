@@ -1,0 +1,27 @@
+#pragma once
+// Disc-state CSV: the format runs write and scenes read, so a prepared packing is reused exactly.
+//   # dem2d disc state
+//   # time_s = <t>            (comment lines: key = value metadata, e.g. walls' positions)
+//   id,x,y,theta,vx,vy,omega,radius,cluster,sliding_work,x_image
+// Units: m, rad, m/s, rad/s, J; velocities at whole steps. Values are written with 17 significant
+// digits, so a packing read back has exactly the positions, radii and whole-step velocities written.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace dem2d {
+
+class Simulation;
+
+struct DiscStateFile {
+  std::map<std::string, std::string> meta;  // from "# key = value" lines
+  std::vector<DiscSpec> discs;              // in id order
+};
+
+// Throws InputError naming the file, line and column.
+DiscStateFile read_disc_state(const std::string& path);
+std::string disc_state_csv(const Simulation& sim, const std::map<std::string, std::string>& meta);
+
+}  // namespace dem2d

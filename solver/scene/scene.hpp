@@ -1,0 +1,52 @@
+#pragma once
+// A checked scene: everything a run needs, in SI units, with the derived time step.
+// The file format is documented in docs/scene_reference.md.
+#include <string>
+#include <vector>
+
+#include "boundaries/wall.hpp"
+#include "contact/contact_law.hpp"
+
+namespace dem2d {
+
+struct DiscSpec {
+  double x = 0, y = 0, theta = 0, vx = 0, vy = 0, omega = 0, radius = 0;
+  double sliding_work = 0;
+  int cluster = -1;
+  int x_image = 0;
+};
+
+struct Scene {
+  std::string file, name;
+  // [time]
+  double dt_fraction = 0;      // of dt_crit; 0 when dt_s is given
+  double dt_given = 0;         // s; 0 when dt_fraction is given
+  bool allow_unstable_dt = false;
+  double duration = 0;         // s
+  // [domain]
+  double periodic_width = 0;   // m; 0: not periodic
+  double gx = 0, gy = 0;       // m/s^2
+  // [material]
+  double density = 0, thickness = 0;
+  ContactLaw disc_law;
+  // bodies
+  std::vector<DiscSpec> discs;
+  std::vector<Wall> walls;
+  // [output]
+  long output_interval = 0;    // steps between time-series rows
+  std::vector<double> state_times;  // s
+  long vtk_interval = 0;       // steps; 0: no VTK
+  // [checks], [neighbours]
+  double max_overlap_fraction = 0.5, max_energy_residual = 0.5;
+  long energy_check_interval = 1000;
+  double skin = 0;
+  bool sort_discs = true;
+  // derived
+  double dt_crit = 0, dt = 0;
+  long steps = 0;
+};
+
+// Reads and checks a scene file; throws InputError naming file, line, key and reason.
+Scene load_scene(const std::string& path);
+
+}  // namespace dem2d

@@ -1,0 +1,110 @@
+#include "scene/scene_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "contact/neighbour_list.hpp"
+#include "core/time_step.hpp"
+#include "scene/input_error.hpp"
+
+namespace dem2d {
+
+namespace {
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+void check_scene_geometry(const Scene& s) {
+  const double W = s.periodic_width;
+  for (std::size_t i = 0; i < s.discs.size(); ++i) {
+    const DiscSpec& d = s.discs[i];
+    if (W > 0 && (d.x < 0 || d.x >= W))
+      throw InputError(s.file, 0, "disc " + std::to_string(i) + " x",
+                       "x = " + num(d.x) + " m is outside the periodic domain [0, " + num(W) + ")");
+    if (W > 0 && 4.0 * d.radius > W)
+      throw InputError(s.file, 0, "domain.periodic_width_m",
+                       "the periodic width must be at least two diameters of the largest disc (disc " + std::to_string(i) + ")");
+  }
+  // Initial overlaps, through the same neighbour search the solver uses.
+  Discs discs;
+  for (const DiscSpec& d : s.discs) {
+    const std::size_t i = discs.add(d.x, d.y, d.radius, s.density, s.thickness);
+    discs.cluster[i] = d.cluster;
+  }
+  NeighbourList nl;
+  nl.configure(W, 0.0, false);
+  nl.rebuild(discs);
+  for (std::size_t i = 0; i < discs.size(); ++i) {
+    for (std::int32_t k = nl.start()[i]; k < nl.start()[i + 1]; ++k) {
+      const std::size_t j = static_cast<std::size_t>(nl.partner()[static_cast<std::size_t>(k)]);
+      double dx = discs.x[j] - discs.x[i];
+      if (W > 0) dx -= W * std::round(dx / W);
+      const double dy = discs.y[j] - discs.y[i];
+      const double dist = std::hypot(dx, dy);
+      if (dist < 1e-12 * (discs.radius[i] + discs.radius[j]))
+        throw InputError(s.file, 0, "disc " + std::to_string(i), "discs " + std::to_string(i) + " and " + std::to_string(j) + " have coincident centres");
+      const double overlap = discs.radius[i] + discs.radius[j] - dist;
+      if (overlap > s.max_overlap_fraction * std::min(discs.radius[i], discs.radius[j]))
+        throw InputError(s.file, 0, "disc " + std::to_string(i),
+                         "discs " + std::to_string(i) + " and " + std::to_string(j) + " overlap by " + num(overlap) +
+                             " m, more than checks.max_overlap_fraction = " + num(s.max_overlap_fraction) + " of the smaller radius");
+    }
+  }
+  for (const Wall& w : s.walls) {
+    for (std::size_t i = 0; i < s.discs.size(); ++i) {
+      const DiscSpec& d = s.discs[i];
+      WallTouch t[4];
+      const bool flat = w.shape == WallShape::flat;
+      const double side = flat ? (d.x - w.ox) * w.nx + (d.y - w.oy) * w.ny : 0.0;
+      const int n = wall_touches(w, W, d.x, d.y, d.radius, t, 4);
+      double worst = 0;
+      for (int q = 0; q < n; ++q) worst = std::max(worst, d.radius - t[q].dist);
+      const bool behind_saw = !flat && (d.y - w.oy) * w.ny < 0;
+      if ((flat && side <= 0) || behind_saw || worst > s.max_overlap_fraction * d.radius)
+        throw InputError(s.file, 0, "wall " + w.name,
+                         "disc " + std::to_string(i) + " starts inside or behind the wall (overlap " + num(worst) + " m)");
+    }
+  }
+}
+
+double scene_critical_step(const Scene& s) {
+  double rmin = 1e300;
+  for (const auto& d : s.discs) rmin = std::min(rmin, d.radius);
+  const double m_min = s.density * M_PI * rmin * rmin * s.thickness;
+  double dt = 1e300;
+  const ContactLaw& l = s.disc_law;
+  if (s.discs.size() >= 2) dt = std::min(dt, contact_critical_step(l.kn, l.kt, l.zeta_n, l.zeta_t, 1 / m_min, 1 / m_min));
+  for (const Wall& w : s.walls) {
+    const double inv_w = w.motion == WallMotion::load ? 1.0 / w.mass : 0.0;
+    dt = std::min(dt, contact_critical_step(w.law.kn, w.law.kt, w.law.zeta_n, w.law.zeta_t, 1 / m_min, inv_w));
+  }
+  return dt;
+}
+
+void derive_time_step(Scene& s, long time_line) {
+  s.dt_crit = scene_critical_step(s);
+  if (!std::isfinite(s.dt_crit)) {
+    // a single free disc: no contact can form; any step integrates free flight exactly
+    s.dt_crit = s.duration;
+  }
+  if (s.dt_fraction > 0) {
+    s.dt = s.dt_fraction * s.dt_crit;
+  } else {
+    s.dt = s.dt_given;
+    if (s.dt > s.dt_crit && !s.allow_unstable_dt)
+      throw InputError(s.file, time_line, "time.dt_s",
+                       "dt_s = " + num(s.dt) + " s is above the critical step " + num(s.dt_crit) +
+                           " s of the stiffest, lightest contact (set time.allow_unstable_dt = true only for stability studies)");
+  }
+  const double steps = std::ceil(s.duration / s.dt - 1e-9);
+  if (steps > 1e12) throw InputError(s.file, time_line, "time.duration_s", "needs " + num(steps) + " steps: more than 1e12");
+  s.steps = static_cast<long>(std::max(1.0, steps));
+  if (s.output_interval == 0) s.output_interval = std::max(1L, s.steps / 1000);
+}
+
+}  // namespace dem2d

@@ -1,0 +1,214 @@
+// Scene file -> checked Scene. Every key is documented in docs/scene_reference.md.
+#include <toml.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "core/time_step.hpp"
+#include "io/disc_state_csv.hpp"
+#include "io/text_file.hpp"
+#include "scene/input_error.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_checks.hpp"
+#include "scene/toml_reader.hpp"
+
+namespace dem2d {
+
+namespace {
+
+constexpr std::size_t kMaxSceneBytes = 4u << 20;  // 4 MiB
+
+ContactLaw read_law(TomlTable& t, const ContactLaw& fallback) {
+  ContactLaw law;
+  law.kn = t.number("kn_N_m", fallback.kn, Range::positive());
+  law.kt = t.number("kt_N_m", fallback.kt, Range::positive());
+  law.mu = t.number("friction", fallback.mu, Range::non_negative());
+  law.zeta_n = t.number("damping_ratio", fallback.zeta_n, Range::closed(0, 1));
+  law.zeta_t = t.number("tangential_damping_ratio", t.has("damping_ratio") ? law.zeta_n : fallback.zeta_t, Range::closed(0, 1));
+  return law;
+}
+
+void read_time(TomlTable& t, Scene& s) {
+  const bool has_fraction = t.has("dt_fraction"), has_dt = t.has("dt_s");
+  if (has_fraction == has_dt) t.refuse(has_dt ? "dt_s" : "dt_fraction", "give exactly one of time.dt_fraction and time.dt_s");
+  if (has_fraction) s.dt_fraction = t.number("dt_fraction", Range{0, 1, true, false});
+  if (has_dt) s.dt_given = t.number("dt_s", Range::positive());
+  s.allow_unstable_dt = t.boolean("allow_unstable_dt", false);
+  s.duration = t.number("duration_s", Range::positive());
+  t.finish();
+}
+
+void read_domain(TomlTable& t, Scene& s) {
+  s.periodic_width = t.number("periodic_width_m", 0.0, Range::positive());
+  const auto g = t.pair("gravity_m_s2", {0, 0});
+  s.gx = g[0];
+  s.gy = g[1];
+  t.finish();
+}
+
+void read_material(TomlTable& t, Scene& s) {
+  s.density = t.number("density_kg_m3", Range::positive());
+  s.thickness = t.number("thickness_m", Range::positive());
+  ContactLaw none;
+  s.disc_law.kn = t.number("kn_N_m", Range::positive());
+  s.disc_law.kt = t.number("kt_N_m", Range::positive());
+  s.disc_law.mu = t.number("friction", Range::non_negative());
+  s.disc_law.zeta_n = t.number("damping_ratio", Range::closed(0, 1));
+  s.disc_law.zeta_t = t.number("tangential_damping_ratio", s.disc_law.zeta_n, Range::closed(0, 1));
+  (void)none;
+  t.finish();
+}
+
+DiscSpec read_disc(TomlTable& t) {
+  DiscSpec d;
+  d.x = t.number("x_m", Range::any());
+  d.y = t.number("y_m", Range::any());
+  d.radius = t.number("radius_m", Range::positive());
+  d.vx = t.number("vx_m_s", 0.0, Range::any());
+  d.vy = t.number("vy_m_s", 0.0, Range::any());
+  d.omega = t.number("omega_rad_s", 0.0, Range::any());
+  d.theta = t.number("theta_rad", 0.0, Range::any());
+  t.finish();
+  return d;
+}
+
+Wall read_wall(TomlTable& t, const Scene& s) {
+  Wall w;
+  w.name = t.text("name");
+  const std::string shape = t.text("shape", "flat", {"flat", "sawtooth"});
+  if (shape == "flat") {
+    w.shape = WallShape::flat;
+    const auto p = t.pair("point_m");
+    const auto nrm = t.pair("normal");
+    const double len = std::hypot(nrm[0], nrm[1]);
+    if (!(len > 0)) t.refuse("normal", "must be a non-zero vector");
+    w.ox = p[0];
+    w.oy = p[1];
+    w.nx = nrm[0] / len;
+    w.ny = nrm[1] / len;
+  } else {
+    w.shape = WallShape::sawtooth;
+    if (!(s.periodic_width > 0))
+      t.refuse("shape", "a sawtooth wall needs a periodic domain (set domain.periodic_width_m)");
+    w.oy = t.number("base_y_m", Range::any());
+    w.ox = t.number("valley_x_m", 0.0, Range::any());
+    const std::string facing = t.text("facing", "up", {"up", "down"});
+    w.nx = 0;
+    w.ny = facing == "up" ? 1.0 : -1.0;
+    w.period = t.number("tooth_period_m", Range::positive());
+    const double angle = t.number("face_angle_deg", Range{0, 90, true, true});
+    w.height = 0.5 * w.period * std::tan(angle * M_PI / 180.0);
+    const double teeth = s.periodic_width / w.period;
+    const double whole = std::round(teeth);
+    if (whole < 1 || std::fabs(teeth - whole) > 1e-9 * teeth) {
+      std::ostringstream m;
+      m.precision(6);
+      m << "the periodic width " << s.periodic_width << " m holds " << teeth
+        << " teeth of this period: not a whole number, so the wall would not be periodic. Choose tooth_period_m = "
+        << s.periodic_width / std::max(1.0, std::floor(teeth)) << " (" << std::max(1.0, std::floor(teeth)) << " teeth) or "
+        << s.periodic_width / std::ceil(teeth) << " (" << std::ceil(teeth) << " teeth)";
+      t.refuse("tooth_period_m", m.str());
+    }
+    w.teeth = static_cast<int>(whole);
+    w.period = s.periodic_width / whole;
+    w.height = 0.5 * w.period * std::tan(angle * M_PI / 180.0);
+  }
+  const std::string motion = t.text("motion", "velocity", {"velocity", "load"});
+  const auto v = t.pair("velocity_m_s", {0, 0});
+  w.vx = v[0];
+  w.vy = v[1];
+  if (motion == "load") {
+    w.motion = WallMotion::load;
+    const auto f = t.pair("load_N");
+    w.load_fx = f[0];
+    w.load_fy = f[1];
+    w.mass = t.number("mass_kg", Range::positive());
+    // the normal velocity evolves; keep only the prescribed tangential part
+    const double vt = -w.vx * w.ny + w.vy * w.nx;
+    w.vx = -vt * w.ny;
+    w.vy = vt * w.nx;
+  }
+  w.law = read_law(t, s.disc_law);
+  t.finish();
+  return w;
+}
+
+void read_output(TomlTable& t, Scene& s) {
+  s.output_interval = t.integer("interval_steps", 0, 1, 1000000000);
+  s.state_times = t.numbers("state_times_s", Range::non_negative());
+  s.vtk_interval = t.integer("vtk_interval_steps", 0, 0, 1000000000);
+  t.finish();
+}
+
+void read_checks(TomlTable& t, Scene& s) {
+  s.max_overlap_fraction = t.number("max_overlap_fraction", 0.5, Range{0, 1, true, false});
+  s.max_energy_residual = t.number("max_energy_residual", 0.5, Range::positive());
+  s.energy_check_interval = t.integer("energy_check_interval_steps", 1000, 0, 1000000000);
+  t.finish();
+}
+
+void read_neighbours(TomlTable& t, Scene& s, double rmin) {
+  s.skin = t.number("skin_m", 0.0, Range::positive());
+  if (s.skin == 0 && rmin > 0) s.skin = 0.5 * rmin;
+  s.sort_discs = t.boolean("sort_discs", true);
+  t.finish();
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path) {
+  const std::string text = read_text_file(path, kMaxSceneBytes);
+  toml::value root;
+  try {
+    std::istringstream in(text);
+    root = toml::parse(in, path);
+  } catch (const toml::syntax_error& e) {
+    throw InputError(path, 0, "", std::string("not valid TOML:\n") + e.what());
+  } catch (const std::exception& e) {
+    throw InputError(path, 0, "", std::string("not valid TOML: ") + e.what());
+  }
+  Scene s;
+  s.file = path;
+  TomlTable top(root, "", path);
+  if (auto t = top.table("scene")) {
+    s.name = t->text("name", std::filesystem::path(path).stem().string());
+    t->text("description", "");
+    t->finish();
+  } else {
+    s.name = std::filesystem::path(path).stem().string();
+  }
+  auto time = top.table("time");
+  if (!time) top.refuse("time", "the [time] table is required (dt_fraction or dt_s, and duration_s)");
+  read_time(*time, s);
+  if (auto d = top.table("domain")) read_domain(*d, s);
+  auto mat = top.table("material");
+  if (!mat) top.refuse("material", "the [material] table is required");
+  read_material(*mat, s);
+
+  for (auto& d : top.tables("disc")) s.discs.push_back(read_disc(d));
+  if (auto f = top.table("discs_file")) {
+    const std::string rel = f->text("path");
+    f->finish();
+    const auto full = (std::filesystem::path(path).parent_path() / rel).string();
+    const DiscStateFile state = read_disc_state(full);
+    s.discs.insert(s.discs.end(), state.discs.begin(), state.discs.end());
+  }
+  if (s.discs.empty()) top.refuse("disc", "the scene has no discs: give [[disc]] tables or a [discs_file]");
+  for (auto& w : top.tables("wall")) s.walls.push_back(read_wall(w, s));
+
+  if (auto o = top.table("output")) read_output(*o, s);
+  if (auto c = top.table("checks")) read_checks(*c, s);
+  double rmin = 1e300;
+  for (const auto& d : s.discs) rmin = std::min(rmin, d.radius);
+  if (auto nb = top.table("neighbours")) read_neighbours(*nb, s, rmin);
+  else s.skin = 0.5 * rmin;
+  top.finish();
+
+  check_scene_geometry(s);
+  derive_time_step(s, top.line_of("time"));
+  return s;
+}
+
+}  // namespace dem2d

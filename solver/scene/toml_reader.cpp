@@ -1,0 +1,202 @@
+#include "scene/toml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "scene/input_error.hpp"
+
+namespace dem2d {
+
+namespace {
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+// Levenshtein distance, for "did you mean".
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    prev.swap(cur);
+  }
+  return prev[b.size()];
+}
+const char* type_name(const toml::value& v) {
+  if (v.is_table()) return "a table";
+  if (v.is_array()) return "an array";
+  if (v.is_string()) return "a string";
+  if (v.is_boolean()) return "a boolean";
+  if (v.is_integer()) return "an integer";
+  if (v.is_floating()) return "a number";
+  return "a date/time";
+}
+}  // namespace
+
+std::string Range::describe() const {
+  std::string s = (lo_open ? "(" : "[") + (std::isinf(lo) ? std::string("-inf") : fmt(lo)) + ", " +
+                  (std::isinf(hi) ? std::string("inf") : fmt(hi)) + (hi_open ? ")" : "]");
+  return s;
+}
+
+bool Range::contains(double v) const {
+  if (lo_open ? !(v > lo) : !(v >= lo)) return false;
+  if (hi_open ? !(v < hi) : !(v <= hi)) return false;
+  return true;
+}
+
+TomlTable::TomlTable(const toml::value& value, std::string path, std::string file)
+    : value_(&value), path_(std::move(path)), file_(std::move(file)) {
+  if (!value.is_table()) throw InputError(file_, static_cast<long>(value.location().line()), path_, std::string("must be a table, not ") + type_name(value));
+}
+
+bool TomlTable::has(const std::string& key) const {
+  asked_.insert(key);
+  return value_->as_table().count(key) > 0;
+}
+
+long TomlTable::line() const { return static_cast<long>(value_->location().line()); }
+
+long TomlTable::line_of(const std::string& key) const {
+  return has(key) ? static_cast<long>(value_->as_table().at(key).location().line()) : line();
+}
+
+void TomlTable::refuse(const std::string& key, const std::string& why) const {
+  throw InputError(file_, line_of(key), full(key), why);
+}
+
+const toml::value& TomlTable::get(const std::string& key) const {
+  used_.insert(key);
+  return value_->as_table().at(key);
+}
+
+double TomlTable::as_number(const std::string& key, const toml::value& v) const {
+  double x;
+  if (v.is_floating()) x = v.as_floating();
+  else if (v.is_integer()) x = static_cast<double>(v.as_integer());
+  else refuse(key, std::string("must be a number, not ") + type_name(v));
+  if (!std::isfinite(x)) refuse(key, "must be a finite number, not " + fmt(x));
+  return x;
+}
+
+double TomlTable::number(const std::string& key, Range range) {
+  if (!has(key)) refuse(key, "is required (a number in " + range.describe() + ")");
+  const double x = as_number(key, get(key));
+  if (!range.contains(x)) refuse(key, fmt(x) + " is outside the allowed range " + range.describe());
+  return x;
+}
+
+double TomlTable::number(const std::string& key, double fallback, Range range) {
+  return has(key) ? number(key, range) : fallback;
+}
+
+long TomlTable::integer(const std::string& key, long fallback, long lo, long hi) {
+  if (!has(key)) return fallback;
+  const toml::value& v = get(key);
+  if (!v.is_integer()) refuse(key, std::string("must be an integer, not ") + type_name(v));
+  const long x = static_cast<long>(v.as_integer());
+  if (x < lo || x > hi) refuse(key, std::to_string(x) + " is outside the allowed range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return x;
+}
+
+bool TomlTable::boolean(const std::string& key, bool fallback) {
+  if (!has(key)) return fallback;
+  const toml::value& v = get(key);
+  if (!v.is_boolean()) refuse(key, std::string("must be true or false, not ") + type_name(v));
+  return v.as_boolean();
+}
+
+std::string TomlTable::text(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed) {
+  if (!has(key)) return fallback;
+  const toml::value& v = get(key);
+  if (!v.is_string()) refuse(key, std::string("must be a string, not ") + type_name(v));
+  const std::string s = v.as_string().str;
+  if (!allowed.empty() && !allowed.count(s)) {
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+    refuse(key, "\"" + s + "\" is not one of " + list);
+  }
+  return s;
+}
+
+std::string TomlTable::text(const std::string& key) {
+  if (!has(key)) refuse(key, "is required (a string)");
+  return text(key, "");
+}
+
+std::array<double, 2> TomlTable::pair(const std::string& key, std::array<double, 2> fallback) {
+  if (!has(key)) return fallback;
+  const toml::value& v = get(key);
+  if (!v.is_array() || v.as_array().size() != 2) refuse(key, "must be an array of two numbers, e.g. [0.0, 1.0]");
+  return {as_number(key, v.as_array()[0]), as_number(key, v.as_array()[1])};
+}
+
+std::array<double, 2> TomlTable::pair(const std::string& key) {
+  if (!has(key)) refuse(key, "is required (an array of two numbers)");
+  return pair(key, {0, 0});
+}
+
+std::vector<double> TomlTable::numbers(const std::string& key, Range range) {
+  std::vector<double> out;
+  if (!has(key)) return out;
+  const toml::value& v = get(key);
+  if (!v.is_array()) refuse(key, std::string("must be an array of numbers, not ") + type_name(v));
+  for (const auto& e : v.as_array()) {
+    const double x = as_number(key, e);
+    if (!range.contains(x)) refuse(key, fmt(x) + " is outside the allowed range " + range.describe());
+    out.push_back(x);
+  }
+  return out;
+}
+
+std::optional<TomlTable> TomlTable::table(const std::string& key) {
+  if (!has(key)) return std::nullopt;
+  const toml::value& v = get(key);
+  if (!v.is_table()) refuse(key, std::string("must be a table ([") + full(key) + "]), not " + type_name(v));
+  return TomlTable(v, full(key), file_);
+}
+
+std::vector<TomlTable> TomlTable::tables(const std::string& key) {
+  std::vector<TomlTable> out;
+  if (!has(key)) return out;
+  const toml::value& v = get(key);
+  if (!v.is_array()) refuse(key, std::string("must be an array of tables ([[") + full(key) + "]]), not " + type_name(v));
+  std::size_t k = 0;
+  for (const auto& e : v.as_array()) {
+    if (!e.is_table()) refuse(key, std::string("must be an array of tables ([[") + full(key) + "]]), element is " + type_name(e));
+    out.emplace_back(e, full(key) + "[" + std::to_string(k++) + "]", file_);
+  }
+  return out;
+}
+
+void TomlTable::finish() const {
+  // Report the unknown key that comes first in the file.
+  const toml::value* worst = nullptr;
+  std::string worst_key;
+  for (const auto& kv : value_->as_table()) {
+    if (used_.count(kv.first)) continue;
+    if (!worst || kv.second.location().line() < worst->location().line()) {
+      worst = &kv.second;
+      worst_key = kv.first;
+    }
+  }
+  if (!worst) return;
+  std::string why = "unknown key";
+  std::string best;
+  std::size_t best_d = 1000;
+  for (const auto& k : asked_) {
+    const std::size_t d = edit_distance(worst_key, k);
+    if (d < best_d) { best_d = d; best = k; }
+  }
+  if (!best.empty() && !used_.count(best) && best_d <= std::max<std::size_t>(2, best.size() / 3)) why += "; did you mean '" + best + "'?";
+  std::string known;
+  for (const auto& k : asked_) known += (known.empty() ? "" : ", ") + k;
+  why += " (known keys here: " + known + ")";
+  throw InputError(file_, static_cast<long>(worst->location().line()), full(worst_key), why);
+}
+
+}  // namespace dem2d

@@ -1,0 +1,90 @@
+// Energies and contact counts of the current (observed) step; see observe/energy_ledger.hpp.
+#include <cmath>
+
+#include "sim/simulation.hpp"
+
+namespace dem2d {
+
+double Simulation::kinetic_energy() const {
+  double ke = 0;
+  for (std::size_t i = 0; i < discs.size(); ++i) {
+    const double vx = vx_now(i), vy = vy_now(i), om = omega_now(i);
+    ke += 0.5 * discs.mass[i] * (vx * vx + vy * vy) + 0.5 * om * om / discs.inv_inertia[i];
+  }
+  for (const Wall& w : walls) {
+    if (w.motion != WallMotion::load) continue;
+    const double fnorm = ((w.load_fx + w.fx) * w.nx + (w.load_fy + w.fy) * w.ny) / w.mass;
+    const double vn = w.vx * w.nx + w.vy * w.ny + 0.5 * settings.dt * fnorm;
+    const double vt = -w.vx * w.ny + w.vy * w.nx;
+    ke += 0.5 * w.mass * (vn * vn + vt * vt);
+  }
+  return ke;
+}
+
+double Simulation::elastic_energy() const {
+  double el = 0;
+  const double width = settings.periodic_width;
+  const auto& start = nlist_.start();
+  const auto& partner = nlist_.partner();
+  const auto& hist = nlist_.history();
+  for (std::size_t i = 0; i < discs.size(); ++i) {
+    for (std::int32_t k = start[i]; k < start[i + 1]; ++k) {
+      const std::size_t j = static_cast<std::size_t>(partner[static_cast<std::size_t>(k)]);
+      double dx = discs.x[j] - discs.x[i];
+      if (width > 0) dx -= width * std::round(dx / width);
+      const double dy = discs.y[j] - discs.y[i];
+      const double delta = discs.radius[i] + discs.radius[j] - std::sqrt(dx * dx + dy * dy);
+      if (delta > 0) el += contact_elastic_energy(delta, hist[static_cast<std::size_t>(k)], settings.disc_law);
+    }
+  }
+  WallTouch touch[kSlots];
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    for (const std::int32_t ii : wall_candidates_[w]) {
+      const std::size_t i = static_cast<std::size_t>(ii);
+      const int nt = wall_touches(walls[w], width, discs.x[i], discs.y[i], discs.radius[i], touch, kSlots);
+      for (int q = 0; q < nt; ++q) {
+        const std::int32_t key = static_cast<std::int32_t>(w) * (1 << 24) + touch[q].feature;
+        double xi = 0;
+        for (int s = 0; s < kSlots; ++s) {
+          const std::size_t idx = i * kSlots + static_cast<std::size_t>(s);
+          if (slot_key_[idx] == key && slot_stamp_[idx] == step_) xi = slot_xi_[idx];
+        }
+        el += contact_elastic_energy(discs.radius[i] - touch[q].dist, xi, walls[w].law);
+      }
+    }
+  }
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    const std::size_t i = static_cast<std::size_t>(bonds.i[k]), j = static_cast<std::size_t>(bonds.j[k]);
+    double dx = discs.x[j] - discs.x[i];
+    if (width > 0) dx -= width * std::round(dx / width);
+    const double dy = discs.y[j] - discs.y[i];
+    const double delta = bonds.rest_length[k] - std::sqrt(dx * dx + dy * dy);
+    el += 0.5 * bonds.kn * delta * delta + 0.5 * bonds.kt * bonds.xi[k] * bonds.xi[k];
+  }
+  return el;
+}
+
+std::size_t Simulation::contact_count() const {
+  std::size_t c = 0;
+  const double width = settings.periodic_width;
+  const auto& start = nlist_.start();
+  const auto& partner = nlist_.partner();
+  for (std::size_t i = 0; i < discs.size(); ++i)
+    for (std::int32_t k = start[i]; k < start[i + 1]; ++k) {
+      const std::size_t j = static_cast<std::size_t>(partner[static_cast<std::size_t>(k)]);
+      double dx = discs.x[j] - discs.x[i];
+      if (width > 0) dx -= width * std::round(dx / width);
+      const double dy = discs.y[j] - discs.y[i];
+      const double rs = discs.radius[i] + discs.radius[j];
+      if (dx * dx + dy * dy < rs * rs) ++c;
+    }
+  WallTouch touch[kSlots];
+  for (std::size_t w = 0; w < walls.size(); ++w)
+    for (const std::int32_t ii : wall_candidates_[w]) {
+      const std::size_t i = static_cast<std::size_t>(ii);
+      c += static_cast<std::size_t>(wall_touches(walls[w], width, discs.x[i], discs.y[i], discs.radius[i], touch, kSlots));
+    }
+  return c;
+}
+
+}  // namespace dem2d

@@ -1,0 +1,189 @@
+#include "sim/run_to_folder.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include "io/disc_state_csv.hpp"
+#include "io/json.hpp"
+#include "io/text_file.hpp"
+#include "io/vtk_writer.hpp"
+#include "sim/build_simulation.hpp"
+
+namespace dem2d {
+
+namespace fs = std::filesystem;
+
+void prepare_output_folder(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create the output folder " + dir + ": " + ec.message());
+  const std::string probe = (fs::path(dir) / ".dem2d_write_probe").string();
+  try {
+    write_file_atomic(probe, "probe\n");
+  } catch (const std::exception& e) {
+    throw std::runtime_error("the output folder " + dir + " is not writable: " + e.what());
+  }
+  fs::remove(probe, ec);
+}
+
+namespace {
+
+std::string timeseries_header(const Simulation& sim) {
+  std::string h = "step,time_s,kinetic_J,elastic_J,friction_dissipated_J,viscous_dissipated_J,external_work_J,"
+                  "energy_residual_rel,contacts,disc_sliding_work_sum_J";
+  for (const Wall& w : sim.walls)
+    h += "," + w.name + "_fx_N," + w.name + "_fy_N," + w.name + "_dx_m," + w.name + "_dy_m";
+  return h + "\n";
+}
+
+std::string timeseries_row(Simulation& sim) {
+  sim.observe();
+  const EnergyLedger& e = sim.ledger;
+  double sw = 0;
+  for (double w : sim.discs.sliding_work) sw += w;
+  char b[512];
+  std::snprintf(b, sizeof b, "%lld,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.6e,%zu,%.12g", static_cast<long long>(sim.step_count()),
+                sim.time(), e.kinetic, e.elastic, e.friction, e.viscous, e.external, e.relative_residual(), sim.contact_count(), sw);
+  std::string row = b;
+  for (const Wall& w : sim.walls) {
+    std::snprintf(b, sizeof b, ",%.12g,%.12g,%.12g,%.12g", w.fx, w.fy, w.dx_total, w.dy_total);
+    row += b;
+  }
+  return row + "\n";
+}
+
+std::map<std::string, std::string> state_meta(const Simulation& sim, const Scene& s) {
+  std::map<std::string, std::string> m;
+  m["scene"] = s.file;
+  m["step"] = std::to_string(sim.step_count());
+  m["time_s"] = Json::number(sim.time());
+  m["periodic_width_m"] = Json::number(s.periodic_width);
+  for (const Wall& w : sim.walls) {
+    m["wall " + w.name + " x_m"] = Json::number(w.ox);
+    m["wall " + w.name + " y_m"] = Json::number(w.oy);
+  }
+  return m;
+}
+
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+}  // namespace
+
+int run_to_folder(const Scene& s, const RunOptions& opt) {
+  prepare_output_folder(opt.out_dir);
+  const fs::path dir(opt.out_dir);
+  const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = cpu_seconds();
+  Simulation sim = build_simulation(s);
+  std::string series = "# dem2d time series: " + s.file + "\n# units: time s, energies J, forces N, displacements m; "
+                       "energy_residual_rel = (kinetic + elastic + dissipated - initial - external) / (|initial| + |external|)\n" +
+                       timeseries_header(sim);
+  series += timeseries_row(sim);
+  auto last_good = std::make_unique<Simulation>(sim);
+  std::size_t last_good_len = series.size();
+  std::vector<std::string> written;
+  std::size_t next_state = 0;
+  std::vector<double> state_times = s.state_times;
+  std::sort(state_times.begin(), state_times.end());
+  double last_print = 0;
+  auto write = [&](const std::string& name, const std::string& content) {
+    write_file_atomic((dir / name).string(), content);
+    written.push_back(name);
+  };
+  if (s.vtk_interval > 0) fs::create_directories(dir / "vtk");
+  bool blew_up = false;
+  for (long k = 1; k <= s.steps; ++k) {
+    sim.step();
+    if (sim.blow_up().detected) { blew_up = true; break; }
+    const bool row_due = k % s.output_interval == 0 || k == s.steps;
+    if (row_due) {
+      series += timeseries_row(sim);
+      if (sim.ledger.residual() > s.max_energy_residual * sim.ledger.scale()) {
+        blew_up = true;
+        break;
+      }
+      *last_good = sim;
+      last_good_len = series.size();
+    }
+    while (next_state < state_times.size() && sim.time() >= state_times[next_state] - 0.5 * s.dt) {
+      char name[64];
+      std::snprintf(name, sizeof name, "state_t%.6e.csv", state_times[next_state]);
+      sim.observe();
+      write(name, disc_state_csv(sim, state_meta(sim, s)));
+      ++next_state;
+    }
+    if (s.vtk_interval > 0 && k % s.vtk_interval == 0) {
+      char name[64];
+      std::snprintf(name, sizeof name, "vtk/discs_%09ld.vtp", k);
+      sim.observe();
+      write(name, vtk_polydata(sim));
+    }
+    if (opt.progress && (k & 1023) == 0) {
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (el > 3.0 && el - last_print > 5.0) {
+        last_print = el;
+        const double frac = static_cast<double>(k) / static_cast<double>(s.steps);
+        std::fprintf(stderr, "dem2d: step %ld/%ld (%.1f%%), t = %.4g s, elapsed %.0f s, ETA %.0f s\n", k, s.steps, 100 * frac,
+                     sim.time(), el, el * (1 - frac) / frac);
+      }
+    }
+  }
+  const double cpu = cpu_seconds() - cpu0;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::string reason;
+  if (blew_up) {
+    reason = sim.blow_up().detected ? sim.blow_up().what
+                                    : "energy grew: residual " + Json::number(sim.ledger.relative_residual()) + " of the input";
+    series.resize(last_good_len);
+    write("state_last_good.csv", disc_state_csv(*last_good, state_meta(*last_good, s)));
+  } else {
+    sim.observe();
+    write("state_final.csv", disc_state_csv(sim, state_meta(sim, s)));
+  }
+  write("timeseries.csv", series);
+  const Simulation& fin = blew_up ? *last_good : sim;
+  Json j;
+  j.begin_object();
+  j.field("scene", s.file).field("name", s.name).field("status", blew_up ? "blow-up" : "completed");
+  if (blew_up) {
+    j.field("blow_up_step", static_cast<long long>(sim.blow_up().detected ? sim.blow_up().step : sim.step_count()));
+    j.field("blow_up_reason", reason).field("last_good_step", static_cast<long long>(fin.step_count()));
+  }
+  j.field("discs", fin.discs.size()).field("steps_requested", s.steps).field("steps_done", static_cast<long long>(fin.step_count()));
+  j.field("dt_s", s.dt).field("dt_crit_s", s.dt_crit).field("dt_over_dt_crit", s.dt / s.dt_crit).field("time_s", fin.time());
+  j.field("neighbour_rebuilds", static_cast<long long>(fin.rebuilds()));
+  j.begin_object("energy_J");
+  j.field("initial", fin.ledger.initial).field("kinetic", fin.ledger.kinetic).field("elastic", fin.ledger.elastic);
+  j.field("friction_dissipated", fin.ledger.friction).field("viscous_dissipated", fin.ledger.viscous);
+  j.field("external_work", fin.ledger.external).field("residual_relative", fin.ledger.relative_residual());
+  j.end_object();
+  j.begin_array("walls");
+  for (const Wall& w : fin.walls) {
+    j.begin_object().field("name", w.name).field("fx_N", w.fx).field("fy_N", w.fy);
+    j.field("dx_m", w.dx_total).field("dy_m", w.dy_total).end_object();
+  }
+  j.end_array();
+  j.field("cpu_s", cpu).field("wall_s", wall);
+  j.field("particle_steps_per_s", cpu > 0 ? static_cast<double>(fin.discs.size()) * static_cast<double>(fin.step_count()) / cpu : 0.0);
+  j.begin_array("files");
+  for (const auto& f : written) j.begin_object().field("path", f).end_object();
+  j.end_array();
+  j.end_object();
+  write_file_atomic((dir / "summary.json").string(), j.str());
+  if (blew_up) {
+    std::fprintf(stderr, "dem2d: blow-up at step %lld (t = %.6g s): %s\n", static_cast<long long>(sim.blow_up().detected ? sim.blow_up().step : sim.step_count()),
+                 sim.time(), reason.c_str());
+    std::fprintf(stderr, "dem2d: the last good state (step %lld) is in %s\n", static_cast<long long>(fin.step_count()),
+                 (dir / "state_last_good.csv").c_str());
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace dem2d
