@@ -75,8 +75,11 @@ DiscStateFile read_disc_state(const std::string& path) {
       throw InputError(path, ln, "id", "ids must run 0, 1, 2, ... in order; expected " + std::to_string(f.discs.size()));
     if (!(v[7] > 0)) throw InputError(path, ln, "radius", "must be positive");
     if (v[9] < 0) throw InputError(path, ln, "sliding_work", "must be non-negative");
-    if (v[8] != std::floor(v[8]) || v[8] < -1) throw InputError(path, ln, "cluster", "must be -1 or a cluster index");
-    if (v[10] != std::floor(v[10])) throw InputError(path, ln, "x_image", "must be an integer");
+    // (range-checked before the casts to int below, which are undefined beyond the int range)
+    if (v[8] != std::floor(v[8]) || v[8] < -1 || v[8] > 2147483647.0)
+      throw InputError(path, ln, "cluster", "must be -1 or a cluster index");
+    if (v[10] != std::floor(v[10]) || std::fabs(v[10]) > 2147483647.0)
+      throw InputError(path, ln, "x_image", "must be an integer (within +-2147483647)");
     DiscSpec d;
     d.x = v[1]; d.y = v[2]; d.theta = v[3]; d.vx = v[4]; d.vy = v[5]; d.omega = v[6]; d.radius = v[7];
     d.cluster = static_cast<int>(v[8]);

@@ -59,7 +59,9 @@ bool TomlTable::has(const std::string& key) const {
   return value_->as_table().count(key) > 0;
 }
 
-long TomlTable::line() const { return static_cast<long>(value_->location().line()); }
+// The root table has no line of its own (toml11 reports 1): refusals of missing top-level tables
+// name no line rather than an unrelated first line.
+long TomlTable::line() const { return path_.empty() ? 0 : static_cast<long>(value_->location().line()); }
 
 long TomlTable::line_of(const std::string& key) const {
   return has(key) ? static_cast<long>(value_->as_table().at(key).location().line()) : line();
