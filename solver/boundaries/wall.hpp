@@ -3,7 +3,9 @@
 // surface, section IV: faces at +-alpha to the horizontal, period P; tooth height H = (P/2) tan alpha).
 // A wall moves with a prescribed velocity, or (motion = load) carries a constant external force and
 // is free along its normal with a given mass, the tangential velocity still prescribed.
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "contact/contact_law.hpp"
 
@@ -28,7 +30,12 @@ struct Wall {
   double load_fx = 0, load_fy = 0;  // N, the constant external force (load motion)
   double mass = 0;                // kg (load motion)
   ContactLaw law;
-  // Force exerted by the discs on the wall at the current step, N.
+  // Discs glued to the wall (paper section IV: no rotation, no motion relative to the wall): their
+  // persistent ids and their offsets from the wall's reference point at gluing time.
+  std::vector<std::int32_t> glued_ids;
+  std::vector<double> glued_dx, glued_dy, glued_theta;
+  bool glue_touching = false;  // scene: glue the discs that touch the wall at the start
+  // Force exerted by the rest of the system on the wall and its glued discs at the current step, N.
   double fx = 0, fy = 0;
   // Cumulative displacement since the start, m.
   double dx_total = 0, dy_total = 0;

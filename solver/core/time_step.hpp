@@ -11,6 +11,8 @@
 // has the characteristic polynomial z^2 + (W^2 + 2 zeta W - 2) z + (1 - 2 zeta W), W = w h, whose
 // roots stay in the unit circle (Jury test) iff  W < 2 (sqrt(1 + zeta^2) - zeta)  (and zeta W < 1,
 // implied). Hence  dt_crit = (2 / omega) (sqrt(1 + zeta^2) - zeta), minimised over the modes present.
+// The dashpots use the translational effective mass (c = 2 zeta sqrt(k m_eff)), so the tangential
+// mode, whose mass is m_eff / 3, is damped at sqrt(3) zeta_t: that is the ratio its bound uses.
 // The bound is exact for an isolated contact; a disc with several contacts is stiffer, so scenes use
 // a fraction of dt_crit (see the scene reference, time.dt_fraction).
 

@@ -18,6 +18,10 @@ struct EnergyLedger {
   double residual() const { return kinetic + elastic + friction + viscous - initial - external; }
   double scale() const;       // the magnitude the residual is compared with
   double relative_residual() const { return residual() / scale(); }
+  // Mechanical energy relative to what was put in: (|kinetic| + elastic) / scale(). Dissipation only
+  // removes energy, and even at 0.95 of the stability limit the leapfrog's overshoot keeps this
+  // below about 20; an unstable run grows without bound.
+  double relative_growth() const { return ((kinetic < 0 ? -kinetic : kinetic) + elastic) / scale(); }
 };
 
 inline double EnergyLedger::scale() const {

@@ -1,6 +1,7 @@
 #pragma once
 // A checked scene: everything a run needs, in SI units, with the derived time step.
 // The file format is documented in docs/scene_reference.md.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -32,12 +33,15 @@ struct Scene {
   // bodies
   std::vector<DiscSpec> discs;
   std::vector<Wall> walls;
+  // [[bond]] pairs (disc indices in input order) and [bond_material]
+  std::vector<std::array<int, 2>> bonds;
+  ContactLaw bond_law;
   // [output]
   long output_interval = 0;    // steps between time-series rows
   std::vector<double> state_times;  // s
   long vtk_interval = 0;       // steps; 0: no VTK
   // [checks], [neighbours]
-  double max_overlap_fraction = 0.5, max_energy_residual = 0.5;
+  double max_overlap_fraction = 0.5, max_energy_growth = 100.0;
   long energy_check_interval = 1000;
   double skin = 0;
   bool sort_discs = true;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "contact/neighbour_list.hpp"
@@ -76,9 +77,13 @@ double scene_critical_step(const Scene& s) {
   double rmin = 1e300;
   for (const auto& d : s.discs) rmin = std::min(rmin, d.radius);
   const double m_min = s.density * M_PI * rmin * rmin * s.thickness;
-  double dt = 1e300;
+  double dt = std::numeric_limits<double>::infinity();
   const ContactLaw& l = s.disc_law;
   if (s.discs.size() >= 2) dt = std::min(dt, contact_critical_step(l.kn, l.kt, l.zeta_n, l.zeta_t, 1 / m_min, 1 / m_min));
+  if (!s.bonds.empty()) {
+    const ContactLaw& b = s.bond_law;
+    dt = std::min(dt, contact_critical_step(b.kn, b.kt, b.zeta_n, b.zeta_t, 1 / m_min, 1 / m_min));
+  }
   for (const Wall& w : s.walls) {
     const double inv_w = w.motion == WallMotion::load ? 1.0 / w.mass : 0.0;
     dt = std::min(dt, contact_critical_step(w.law.kn, w.law.kt, w.law.zeta_n, w.law.zeta_t, 1 / m_min, inv_w));

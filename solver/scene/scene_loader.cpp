@@ -131,8 +131,30 @@ Wall read_wall(TomlTable& t, const Scene& s) {
     w.vy = vt * w.nx;
   }
   w.law = read_law(t, s.disc_law);
+  w.glue_touching = t.text("glue", "none", {"none", "touching"}) == "touching";
   t.finish();
   return w;
+}
+
+// A bond joins two touching discs (given by their index in input order) with linear springs.
+std::array<int, 2> read_bond(TomlTable& t, const Scene& s) {
+  const auto ij = t.pair("discs");
+  std::array<int, 2> b{};
+  for (int k = 0; k < 2; ++k) {
+    const double v = ij[static_cast<std::size_t>(k)];
+    if (v != std::floor(v) || v < 0 || v >= static_cast<double>(s.discs.size()))
+      t.refuse("discs", "must be two disc indices in [0, " + std::to_string(s.discs.size()) + ")");
+    b[static_cast<std::size_t>(k)] = static_cast<int>(v);
+  }
+  if (b[0] == b[1]) t.refuse("discs", "a bond needs two different discs");
+  const DiscSpec &a = s.discs[static_cast<std::size_t>(b[0])], &c = s.discs[static_cast<std::size_t>(b[1])];
+  double dx = c.x - a.x;
+  if (s.periodic_width > 0) dx -= s.periodic_width * std::round(dx / s.periodic_width);
+  const double gap = std::hypot(dx, c.y - a.y) - (a.radius + c.radius);
+  if (std::fabs(gap) > 1e-6 * (a.radius + c.radius))
+    t.refuse("discs", "bonded discs must touch (gap " + std::to_string(gap) + " m); bonds are made at zero overlap");
+  t.finish();
+  return b;
 }
 
 void read_output(TomlTable& t, Scene& s) {
@@ -144,7 +166,7 @@ void read_output(TomlTable& t, Scene& s) {
 
 void read_checks(TomlTable& t, Scene& s) {
   s.max_overlap_fraction = t.number("max_overlap_fraction", 0.5, Range{0, 1, true, false});
-  s.max_energy_residual = t.number("max_energy_residual", 0.5, Range::positive());
+  s.max_energy_growth = t.number("max_energy_growth", 100.0, Range{1.0, 1e300, false, false});
   s.energy_check_interval = t.integer("energy_check_interval_steps", 1000, 0, 1000000000);
   t.finish();
 }
@@ -197,6 +219,12 @@ Scene load_scene(const std::string& path) {
   }
   if (s.discs.empty()) top.refuse("disc", "the scene has no discs: give [[disc]] tables or a [discs_file]");
   for (auto& w : top.tables("wall")) s.walls.push_back(read_wall(w, s));
+  s.bond_law = s.disc_law;
+  if (auto bm = top.table("bond_material")) {
+    s.bond_law = read_law(*bm, s.disc_law);
+    bm->finish();
+  }
+  for (auto& b : top.tables("bond")) s.bonds.push_back(read_bond(b, s));
 
   if (auto o = top.table("output")) read_output(*o, s);
   if (auto c = top.table("checks")) read_checks(*c, s);

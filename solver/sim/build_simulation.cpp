@@ -1,5 +1,9 @@
 #include "sim/build_simulation.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 namespace dem2d {
 
 Simulation build_simulation(const Scene& s) {
@@ -12,7 +16,7 @@ Simulation build_simulation(const Scene& s) {
   sim.settings.skin = s.skin;
   sim.settings.sort_discs = s.sort_discs;
   sim.settings.max_overlap_fraction = s.max_overlap_fraction;
-  sim.settings.max_energy_residual = s.max_energy_residual;
+  sim.settings.max_energy_growth = s.max_energy_growth;
   sim.settings.energy_check_interval = static_cast<int>(s.energy_check_interval);
   for (const DiscSpec& d : s.discs) {
     const std::size_t i = sim.discs.add(d.x, d.y, d.radius, s.density, s.thickness);
@@ -24,7 +28,49 @@ Simulation build_simulation(const Scene& s) {
     sim.discs.sliding_work[i] = d.sliding_work;
     sim.discs.x_image[i] = d.x_image;
   }
+  // Bonded discs form clusters (the neighbour search skips pairs of one cluster): give each bonded
+  // component without a cluster index a new one.
+  if (!s.bonds.empty()) {
+    std::vector<int> root(s.discs.size());
+    for (std::size_t i = 0; i < root.size(); ++i) root[i] = static_cast<int>(i);
+    auto find = [&](int a) { while (root[static_cast<std::size_t>(a)] != a) a = root[static_cast<std::size_t>(a)] = root[static_cast<std::size_t>(root[static_cast<std::size_t>(a)])]; return a; };
+    for (const auto& b : s.bonds) root[static_cast<std::size_t>(find(b[0]))] = find(b[1]);
+    int next = 0;
+    for (const DiscSpec& d : s.discs) next = std::max(next, d.cluster + 1);
+    std::vector<int> label(s.discs.size(), -1);
+    for (const auto& b : s.bonds)
+      for (int e : b) {
+        const std::size_t i = static_cast<std::size_t>(e);
+        if (sim.discs.cluster[i] >= 0) continue;
+        const std::size_t r = static_cast<std::size_t>(find(e));
+        if (label[r] < 0) label[r] = next++;
+        sim.discs.cluster[i] = label[r];
+      }
+    sim.bonds.kn = s.bond_law.kn;
+    sim.bonds.kt = s.bond_law.kt;
+    sim.bonds.zeta_n = s.bond_law.zeta_n;
+    sim.bonds.zeta_t = s.bond_law.zeta_t;
+    for (const auto& b : s.bonds) {
+      const DiscSpec &a = s.discs[static_cast<std::size_t>(b[0])], &c = s.discs[static_cast<std::size_t>(b[1])];
+      double dx = c.x - a.x;
+      if (s.periodic_width > 0) dx -= s.periodic_width * std::round(dx / s.periodic_width);
+      sim.bonds.add(b[0], b[1], std::hypot(dx, c.y - a.y), sim.discs.cluster[static_cast<std::size_t>(b[0])]);
+    }
+  }
   sim.walls = s.walls;
+  // Discs touching a wall with glue = "touching" move with it from the start.
+  for (Wall& w : sim.walls) {
+    if (!w.glue_touching) continue;
+    for (std::size_t i = 0; i < s.discs.size(); ++i) {
+      const DiscSpec& d = s.discs[i];
+      WallTouch touch[4];
+      if (wall_touches(w, s.periodic_width, d.x, d.y, d.radius, touch, 4) == 0) continue;
+      w.glued_ids.push_back(static_cast<std::int32_t>(i));
+      w.glued_dx.push_back(d.x + d.x_image * s.periodic_width - w.ox);
+      w.glued_dy.push_back(d.y - w.oy);
+      w.glued_theta.push_back(d.theta);
+    }
+  }
   sim.initialise();
   return sim;
 }

@@ -5,18 +5,30 @@
 
 namespace dem2d {
 
+// The leapfrog's kinetic energy K_n = m v_{n-1/2} . v_{n+1/2} / 2 (= m (v_n^2 - (a_n dt / 2)^2) / 2):
+// with it, kinetic + elastic is an exact invariant of the scheme for linear undamped springs
+// (analytic_benchmarks.md sec. 2.3), so the energy audit does not oscillate near the stability limit.
 double Simulation::kinetic_energy() const {
+  const double h = 0.5 * settings.dt;
   double ke = 0;
   for (std::size_t i = 0; i < discs.size(); ++i) {
+    if (discs.glued[i]) continue;  // counted with their wall
+    const double ax = (force_[i].fx * discs.inv_mass[i] + settings.gx) * h, ay = (force_[i].fy * discs.inv_mass[i] + settings.gy) * h;
+    const double aw = force_[i].tq * discs.inv_inertia[i] * h;
     const double vx = vx_now(i), vy = vy_now(i), om = omega_now(i);
-    ke += 0.5 * discs.mass[i] * (vx * vx + vy * vy) + 0.5 * om * om / discs.inv_inertia[i];
+    ke += 0.5 * discs.mass[i] * (vx * vx - ax * ax + vy * vy - ay * ay) + 0.5 * (om * om - aw * aw) / discs.inv_inertia[i];
   }
   for (const Wall& w : walls) {
-    if (w.motion != WallMotion::load) continue;
-    const double fnorm = ((w.load_fx + w.fx) * w.nx + (w.load_fy + w.fy) * w.ny) / w.mass;
-    const double vn = w.vx * w.nx + w.vy * w.ny + 0.5 * settings.dt * fnorm;
+    if (w.motion != WallMotion::load) {
+      // a prescribed wall's glued discs move at its velocity
+      ke += 0.5 * glued_mass(w) * (w.vx * w.vx + w.vy * w.vy);
+      continue;
+    }
+    const double mass = w.mass + glued_mass(w);
+    const double an = ((w.load_fx + w.fx) * w.nx + (w.load_fy + w.fy) * w.ny) / mass * h;
+    const double vn = w.vx * w.nx + w.vy * w.ny + an;
     const double vt = -w.vx * w.ny + w.vy * w.nx;
-    ke += 0.5 * w.mass * (vn * vn + vt * vt);
+    ke += 0.5 * mass * (vn * vn - an * an + vt * vt);
   }
   return ke;
 }

@@ -104,7 +104,7 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
     const bool row_due = k % s.output_interval == 0 || k == s.steps;
     if (row_due) {
       series += timeseries_row(sim);
-      if (sim.ledger.residual() > s.max_energy_residual * sim.ledger.scale()) {
+      if (sim.ledger.relative_growth() > s.max_energy_growth) {
         blew_up = true;
         break;
       }
@@ -139,7 +139,7 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
   std::string reason;
   if (blew_up) {
     reason = sim.blow_up().detected ? sim.blow_up().what
-                                    : "energy grew: residual " + Json::number(sim.ledger.relative_residual()) + " of the input";
+                                    : "energy grew: kinetic + elastic is " + Json::number(sim.ledger.relative_growth()) + " times the energy put in";
     series.resize(last_good_len);
     write("state_last_good.csv", disc_state_csv(*last_good, state_meta(*last_good, s)));
   } else {

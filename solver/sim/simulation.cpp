@@ -33,14 +33,16 @@ void Simulation::initialise() {
   force_.assign(n, PackedForce{});
   forces_ready_ = false;
   rebuild();
+  for (const Wall& w : walls)
+    for (const std::int32_t id : w.glued_ids) discs.glued[static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(id)])] = 1;
+  place_glued_discs();
+  sync_discs();
   // F_0 from x_0 and v_0, with no history increment: nothing has moved yet.
   force_dt_ = 0.0;
   compute_forces();
   forces_ready_ = true;
   ledger = EnergyLedger{};
-  ledger.kinetic = kinetic_energy_of_initial_velocities();
   ledger.elastic = elastic_energy();
-  ledger.initial = ledger.kinetic + ledger.elastic;
   // v_{-1/2} = v_0 - a_0 dt / 2, so that the first kick gives v_{1/2}.
   const double h = 0.5 * settings.dt;
   for (std::size_t i = 0; i < n; ++i) {
@@ -50,21 +52,13 @@ void Simulation::initialise() {
   }
   for (Wall& w : walls) {
     if (w.motion != WallMotion::load) continue;
-    const double fnorm = ((w.load_fx + w.fx) * w.nx + (w.load_fy + w.fy) * w.ny) / w.mass;
+    const double fnorm = ((w.load_fx + w.fx) * w.nx + (w.load_fy + w.fy) * w.ny) / (w.mass + glued_mass(w));
     w.vx -= h * fnorm * w.nx;
     w.vy -= h * fnorm * w.ny;
   }
   pack_state();
-}
-
-double Simulation::kinetic_energy_of_initial_velocities() const {
-  double ke = 0;
-  for (std::size_t i = 0; i < discs.size(); ++i)
-    ke += 0.5 * discs.mass[i] * (discs.vx[i] * discs.vx[i] + discs.vy[i] * discs.vy[i]) +
-          0.5 * discs.omega[i] * discs.omega[i] / discs.inv_inertia[i];
-  for (const Wall& w : walls)
-    if (w.motion == WallMotion::load) ke += 0.5 * w.mass * (w.vx * w.vx + w.vy * w.vy);
-  return ke;
+  ledger.kinetic = kinetic_energy();  // the leapfrog form, from v_{-1/2} and a_0
+  ledger.initial = ledger.kinetic + ledger.elastic;
 }
 
 void Simulation::pack_state() {
@@ -125,6 +119,7 @@ void Simulation::compute_forces() {
   if (!walls.empty()) wall_forces();
   if (bonds.size()) bond_forces();
   settings.periodic_width > 0 ? disc_forces<true>() : disc_forces<false>();
+  if (!walls.empty()) add_glued_forces_and_wall_work();
   if (bad_i_ >= 0) {
     std::ostringstream m;
     m << "overlap above " << settings.max_overlap_fraction << " of the smaller radius between disc id "
@@ -144,6 +139,7 @@ void Simulation::step() {
   forces_ready_ = false;
   soa_stale_ = true;
   move_walls();
+  if (!walls.empty()) place_glued_discs();
   after_kick();
   ++step_;
   time_ += settings.dt;
@@ -165,7 +161,7 @@ void Simulation::after_kick() {
     }
   }
   double wall_speed = 0;
-  for (const Wall& w : walls) wall_speed = std::max(wall_speed, std::fabs(w.vx * w.nx + w.vy * w.ny));
+  for (const Wall& w : walls) wall_speed = std::max(wall_speed, std::hypot(w.vx, w.vy));
   disp_bound_ += (std::sqrt(vmax2_) + wall_speed) * settings.dt;
 }
 
@@ -195,10 +191,9 @@ void Simulation::flag(const std::string& what) {
 
 void Simulation::check_energy() {
   observe();
-  if (ledger.residual() > settings.max_energy_residual * ledger.scale()) {
+  if (ledger.relative_growth() > settings.max_energy_growth) {
     std::ostringstream m;
-    m << "energy grew: kinetic + elastic + dissipated exceeds initial + external work by "
-      << ledger.relative_residual() << " of the input";
+    m << "energy grew: kinetic + elastic is " << ledger.relative_growth() << " times the energy put in";
     flag(m.str());
   }
 }

@@ -31,7 +31,8 @@ struct SimulationSettings {
   double skin = 0;                 // neighbour-list skin, m
   bool sort_discs = true;          // re-sort discs by cell at rebuilds (cache locality)
   double max_overlap_fraction = 0.5;  // blow-up: overlap above this fraction of the smaller radius
-  double max_energy_residual = 0.5;   // blow-up: energy residual above this fraction of the input
+  // blow-up: (|kinetic| + elastic) above this factor times |initial| + |external work|
+  double max_energy_growth = 100.0;
   int energy_check_interval = 1000;   // steps between energy checks (0: never)
 };
 
@@ -63,14 +64,19 @@ class Simulation {
   double time() const { return time_; }
   const BlowUp& blow_up() const { return blow_up_; }
 
-  // Valid after observe(): whole-step velocities and forces of disc i.
-  double vx_now(std::size_t i) const { return discs.vx[i] + 0.5 * settings.dt * (force_[i].fx * discs.inv_mass[i] + settings.gx); }
-  double vy_now(std::size_t i) const { return discs.vy[i] + 0.5 * settings.dt * (force_[i].fy * discs.inv_mass[i] + settings.gy); }
-  double omega_now(std::size_t i) const { return discs.omega[i] + 0.5 * settings.dt * force_[i].tq * discs.inv_inertia[i]; }
+  // Glues discs (persistent ids) to wall w: from now on they move with it, without rotation.
+  void glue(std::size_t w, const std::vector<std::int32_t>& ids);
+  // Persistent ids of the discs touching wall w now.
+  std::vector<std::int32_t> discs_touching_wall(std::size_t w) const;
+
+  // Valid after observe(): whole-step velocities and forces of disc i (a glued disc: its wall's).
+  double vx_now(std::size_t i) const { return discs.glued[i] ? discs.vx[i] : discs.vx[i] + 0.5 * settings.dt * (force_[i].fx * discs.inv_mass[i] + settings.gx); }
+  double vy_now(std::size_t i) const { return discs.glued[i] ? discs.vy[i] : discs.vy[i] + 0.5 * settings.dt * (force_[i].fy * discs.inv_mass[i] + settings.gy); }
+  double omega_now(std::size_t i) const { return discs.glued[i] ? 0.0 : discs.omega[i] + 0.5 * settings.dt * force_[i].tq * discs.inv_inertia[i]; }
   double fx(std::size_t i) const { return force_[i].fx; }
   double fy(std::size_t i) const { return force_[i].fy; }
   double torque(std::size_t i) const { return force_[i].tq; }
-  double kinetic_energy() const;  // whole-step velocities (after observe())
+  double kinetic_energy() const;  // leapfrog form m v_{n-1/2}.v_{n+1/2}/2 (after observe())
   double elastic_energy() const;
   std::size_t contact_count() const;  // touching disc-disc pairs plus disc-wall features
 
@@ -86,14 +92,16 @@ class Simulation {
   struct alignas(32) PackedForce { double fx = 0, fy = 0, tq = 0, pad = 0; };
 
   void rebuild();
-  double kinetic_energy_of_initial_velocities() const;
   void pack_state();
   void sync_discs();
   void compute_forces();
   template <bool Periodic> void disc_forces();
   template <bool Periodic, bool Gravity> void kick_drift();
   void wall_forces();
+  void add_glued_forces_and_wall_work();
   void move_walls();
+  void place_glued_discs();
+  double glued_mass(const Wall& w) const;
   void bond_forces();
   void after_kick();
   void check_energy();

@@ -62,11 +62,27 @@ void Simulation::wall_forces() {
     }
     wl.fx = wfx;
     wl.fy = wfy;
-    // Work of the prescribed wall motion on the discs over the last step, trapezoidal in the force:
-    //   dW = -(F_{n-1} + F_n) / 2 . v dt   (F: force of the discs on the wall). A load-controlled
-    // wall is free along its normal (its load's work is counted in move_walls): only the prescribed
-    // tangential part counts.
-    const double fx = 0.5 * (wall_fx_prev_[w] + wfx), fy = 0.5 * (wall_fy_prev_[w] + wfy);
+  }
+  ledger.friction += friction;
+  ledger.viscous += viscous;
+}
+
+void Simulation::add_glued_forces_and_wall_work() {
+  const double dt = force_dt_;
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    Wall& wl = walls[w];
+    // The glued discs belong to the wall: the forces on them act on the wall (their contacts with
+    // the wall itself cancel).
+    for (const std::int32_t id : wl.glued_ids) {
+      const std::size_t i = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(id)]);
+      wl.fx += force_[i].fx;
+      wl.fy += force_[i].fy;
+    }
+    // Work of the prescribed wall motion on the rest of the system over the last step, trapezoidal
+    // in the force:  dW = -(F_{n-1} + F_n) / 2 . v dt  (F: force of the rest on the wall). A
+    // load-controlled wall is free along its normal (its load's work is counted in move_walls):
+    // only the prescribed tangential part counts.
+    const double fx = 0.5 * (wall_fx_prev_[w] + wl.fx), fy = 0.5 * (wall_fy_prev_[w] + wl.fy);
     const double vx = wall_vx_drift_[w], vy = wall_vy_drift_[w];
     if (wl.motion == WallMotion::load) {
       const double vt = -vx * wl.ny + vy * wl.nx;
@@ -74,11 +90,70 @@ void Simulation::wall_forces() {
     } else {
       ledger.external -= (fx * vx + fy * vy) * dt;
     }
-    wall_fx_prev_[w] = wfx;
-    wall_fy_prev_[w] = wfy;
+    wall_fx_prev_[w] = wl.fx;
+    wall_fy_prev_[w] = wl.fy;
   }
-  ledger.friction += friction;
-  ledger.viscous += viscous;
+}
+
+double Simulation::glued_mass(const Wall& wl) const {
+  double m = 0;
+  for (const std::int32_t id : wl.glued_ids) m += discs.mass[static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(id)])];
+  return m;
+}
+
+void Simulation::glue(std::size_t w, const std::vector<std::int32_t>& ids) {
+  sync_discs();
+  Wall& wl = walls[w];
+  for (const std::int32_t id : ids) {
+    const std::size_t i = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(id)]);
+    if (discs.glued[i]) continue;
+    discs.glued[i] = 1;
+    if (forces_ready_) {  // F_n is already summed on the wall: add this disc's share
+      wl.fx += force_[i].fx;
+      wl.fy += force_[i].fy;
+    }
+    const double W = settings.periodic_width;
+    wl.glued_ids.push_back(id);
+    wl.glued_dx.push_back(discs.x[i] + (W > 0 ? discs.x_image[i] * W : 0.0) - wl.ox);
+    wl.glued_dy.push_back(discs.y[i] - wl.oy);
+    wl.glued_theta.push_back(discs.theta[i]);
+  }
+  place_glued_discs();
+}
+
+std::vector<std::int32_t> Simulation::discs_touching_wall(std::size_t w) const {
+  std::vector<std::int32_t> ids;
+  WallTouch touch[kSlots];
+  for (const std::int32_t ii : wall_candidates_[w]) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    if (wall_touches(walls[w], settings.periodic_width, discs.x[i], discs.y[i], discs.radius[i], touch, kSlots) > 0)
+      ids.push_back(discs.id[i]);
+  }
+  return ids;
+}
+
+// Glued discs follow their wall exactly: x = wall origin + offset, v = wall velocity, no rotation.
+void Simulation::place_glued_discs() {
+  const double W = settings.periodic_width;
+  for (const Wall& wl : walls) {
+    for (std::size_t g = 0; g < wl.glued_ids.size(); ++g) {
+      const std::size_t i = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(wl.glued_ids[g])]);
+      PackedState& p = packed_[i];
+      double x = wl.ox + wl.glued_dx[g];
+      if (W > 0) {
+        const double image = std::floor(x / W);
+        x -= image * W;
+        discs.x_image[i] = static_cast<std::int32_t>(image);
+      }
+      p.x = x;
+      p.y = wl.oy + wl.glued_dy[g];
+      p.vx = wl.vx;
+      p.vy = wl.vy;
+      p.om = 0.0;
+      p.theta = wl.glued_theta[g];
+    }
+  }
+  soa_stale_ = true;
 }
 
 void Simulation::move_walls() {
@@ -88,7 +163,7 @@ void Simulation::move_walls() {
     if (wl.motion == WallMotion::load) {
       // Free along the normal under its load and the discs' force; tangential velocity prescribed.
       const double fnorm = (wl.load_fx + wl.fx) * wl.nx + (wl.load_fy + wl.fy) * wl.ny;
-      const double vn = wl.vx * wl.nx + wl.vy * wl.ny + fnorm / wl.mass * dt;
+      const double vn = wl.vx * wl.nx + wl.vy * wl.ny + fnorm / (wl.mass + glued_mass(wl)) * dt;
       const double vt = -wl.vx * wl.ny + wl.vy * wl.nx;
       wl.vx = vn * wl.nx - vt * wl.ny;
       wl.vy = vn * wl.ny + vt * wl.nx;
