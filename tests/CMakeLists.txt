@@ -10,3 +10,17 @@ foreach(src ${DEM2D_UNIT_TESTS})
   set_tests_properties(unit.${name} PROPERTIES LABELS "unit;fast" TIMEOUT 300
                        ENVIRONMENT "DEM2D_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# The report assembler (Python standard library + gnuplot).
+add_test(NAME report.make_report
+         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/report -p "test_*.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(report.make_report PROPERTIES LABELS "report;fast" TIMEOUT 300)
+
+# Command-line behaviour: exit codes and outputs (tests/cli/*.sh, each: SCRIPT DEM2D SOURCE_DIR).
+file(GLOB DEM2D_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
+foreach(script ${DEM2D_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:dem2d> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES LABELS "cli;fast" TIMEOUT 300)
+endforeach()

@@ -1,0 +1,37 @@
+# dem2d: the two commands a user needs, plus developer targets. Every target installs missing
+# Debian packages first (scripts/install_deps.sh) and builds with CMake into build/.
+#   make report   build, run the default validation campaign, write reports/latest/index.html
+#   make test     build and run every unit, validation and input test through CTest
+JOBS ?= $(shell nproc)
+BUILD ?= build
+CASES ?=
+
+.PHONY: all deps build report test bench sanitize clean
+
+all: build
+
+deps:
+	@bash scripts/install_deps.sh
+
+build: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release > /dev/null
+	@cmake --build $(BUILD) -j $(JOBS)
+
+report: build
+	@mkdir -p reports/latest
+	@$(BUILD)/bin/dem2d-validate --out reports/latest $(foreach c,$(CASES),--case $(c)); status=$$?; \
+	  python3 reports/make_report.py reports/latest && exit $$status
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	@$(BUILD)/bin/dem2d bench --json $(BUILD)/bench.json --write-state $(BUILD)/bench_states
+
+sanitize: deps
+	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEM2D_SANITIZE=ON > /dev/null
+	@cmake --build build-sanitize -j $(JOBS)
+	@cd build-sanitize && ctest --output-on-failure -j $(JOBS) -LE slow
+
+clean:
+	@rm -rf $(BUILD) build-sanitize
