@@ -28,7 +28,8 @@ pids=()
 for src in "${SOURCES[@]}"; do
   obj="$OUT/obj/$(echo "$src" | tr '/' '_' | sed 's/\.cpp$/.o/')"
   OBJS+=("$obj")
-  if [[ ! -f "$obj" || "$ROOT/$src" -nt "$obj" ]]; then
+  # rebuilt when its source or any solver header is newer (headers change struct layouts)
+  if [[ ! -f "$obj" || "$ROOT/$src" -nt "$obj" || -n "$(find "$ROOT/solver" -name '*.hpp' -newer "$obj" -print -quit)" ]]; then
     "$CXX" "${CXXFLAGS[@]}" -fsanitize=fuzzer-no-link -c "$ROOT/$src" -o "$obj" &
     pids+=($!)
     if (( ${#pids[@]} >= JOBS )); then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
