@@ -16,6 +16,7 @@ struct Bonds {
   std::vector<double> rest_length; // m
   std::vector<double> xi;          // tangential spring displacement, m
   std::vector<std::int32_t> cluster;  // owning cluster
+  std::vector<double> fn, ft;      // normal (tension negative) and tangential force at the last step, N
   double kn = 0, kt = 0, zeta_n = 0, zeta_t = 0;
 
   std::size_t size() const { return i.size(); }
@@ -25,6 +26,8 @@ struct Bonds {
     rest_length.push_back(length);
     xi.push_back(0.0);
     cluster.push_back(owner);
+    fn.push_back(0.0);
+    ft.push_back(0.0);
   }
   // Removes every bond for which drop(k) is true, keeping the order of the rest.
   template <class Pred>
@@ -33,9 +36,10 @@ struct Bonds {
     for (std::size_t k = 0; k < size(); ++k) {
       if (drop(k)) continue;
       i[w] = i[k]; j[w] = j[k]; rest_length[w] = rest_length[k]; xi[w] = xi[k]; cluster[w] = cluster[k];
+      fn[w] = fn[k]; ft[w] = ft[k];
       ++w;
     }
-    i.resize(w); j.resize(w); rest_length.resize(w); xi.resize(w); cluster.resize(w);
+    i.resize(w); j.resize(w); rest_length.resize(w); xi.resize(w); cluster.resize(w); fn.resize(w); ft.resize(w);
   }
 };
 

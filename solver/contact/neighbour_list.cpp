@@ -102,7 +102,7 @@ bool NeighbourList::rebuild(Discs& d) {
 
 void NeighbourList::sort_by_cell(Discs& d) {
   for (auto* v : {&d.x, &d.y, &d.theta, &d.vx, &d.vy, &d.omega, &d.radius,
-                  &d.mass, &d.inv_mass, &d.inv_inertia, &d.sliding_work})
+                  &d.mass, &d.inv_mass, &d.inv_inertia, &d.sliding_work, &d.break_work})
     permute(*v, order_, scratch_d_);
   for (auto* v : {&d.x_image, &d.id, &d.cluster}) permute(*v, order_, scratch_i_);
   permute(d.glued, order_, scratch_u8_);

@@ -1,6 +1,7 @@
 #include "core/discs.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace dem2d {
 
@@ -8,6 +9,7 @@ void Discs::resize(std::size_t n) {
   for (auto* v : {&x, &y, &theta, &vx, &vy, &omega, &radius, &mass, &inv_mass,
                   &inv_inertia, &sliding_work})
     v->resize(n, 0.0);
+  break_work.resize(n, std::numeric_limits<double>::infinity());
   x_image.resize(n, 0);
   id.resize(n, 0);
   cluster.resize(n, -1);

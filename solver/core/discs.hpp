@@ -19,6 +19,7 @@ struct Discs {
   std::vector<std::int32_t> id;         // persistent id (input order); survives re-sorting
   std::vector<std::int32_t> cluster;    // cluster index or -1 for a free disc
   std::vector<double> sliding_work;     // W_i of Eq. 2-3, J (never decreases)
+  std::vector<double> break_work;       // W_i at which the disc breaks off its cluster (Eq. 1), J; inf: never
   std::vector<std::uint8_t> glued;      // 1: moves with the top boundary (shear test)
 
   std::size_t size() const { return x.size(); }

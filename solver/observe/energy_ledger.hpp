@@ -1,6 +1,6 @@
 #pragma once
 // Energy audit (DESIGN.md section 5: friction and damping dissipation kept separately).
-//   kinetic + elastic + friction + viscous = initial + external work   (up to O(dt) truncation)
+//   kinetic + elastic + friction + viscous + bond breakage = initial + external work   (up to O(dt))
 // kinetic uses whole-step velocities v_n = v_{n-1/2} + a_n dt / 2; elastic sums kn delta^2/2 +
 // kt xi^2/2 over contacts and bonds; external work counts prescribed wall motion (trapezoidal in the
 // wall force), constant loads on load-controlled walls and gravity.
@@ -12,10 +12,11 @@ struct EnergyLedger {
   double friction = 0;        // sum |ft| d_delta_s over extra-cluster contacts (once per contact), J
   double viscous = 0;         // dashpots, J
   double external = 0;        // work done on the system, J
+  double bond_breakage = 0;   // elastic energy of bonds at the moment they broke, J
   // Measured at the last observation:
   double kinetic = 0, elastic = 0;
 
-  double residual() const { return kinetic + elastic + friction + viscous - initial - external; }
+  double residual() const { return kinetic + elastic + friction + viscous + bond_breakage - initial - external; }
   double scale() const;       // the magnitude the residual is compared with
   double relative_residual() const { return residual() / scale(); }
   // Mechanical energy relative to what was put in: (|kinetic| + elastic) / scale(). Dissipation only

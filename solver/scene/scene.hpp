@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "boundaries/wall.hpp"
+#include "clusters/declustering.hpp"
 #include "contact/contact_law.hpp"
+#include "damage/damage_settings.hpp"
 
 namespace dem2d {
 
@@ -36,6 +38,15 @@ struct Scene {
   // [[bond]] pairs (disc indices in input order) and [bond_material]
   std::vector<std::array<int, 2>> bonds;
   ContactLaw bond_law;
+  // [[cluster]]: each placed cluster's discs (indices into `discs`, in local-number order) and its
+  // reference shape; its bonds are in `bonds` too.
+  struct Cluster {
+    std::vector<int> discs;
+    clusters::ClusterShape shape;
+  };
+  std::vector<Cluster> clusters;
+  // [damage]
+  DamageSettings damage;
   // [output]
   long output_interval = 0;    // steps between time-series rows
   std::vector<double> state_times;  // s

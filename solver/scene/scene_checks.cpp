@@ -1,7 +1,11 @@
 #include "scene/scene_checks.hpp"
 
+#include <toml.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -18,6 +22,54 @@ std::string num(double v) {
   s << v;
   return s.str();
 }
+
+// Where a refused item was written, found only once a check has failed (the scene is re-read; it
+// parsed a moment ago). Disc i is the i-th [[disc]] table, or else a row of the [discs_file].
+struct Where {
+  std::string file;
+  long line = 0;
+};
+Where key_where(const Scene& s, const std::string& table, const std::string& key) {
+  try {
+    const toml::value root = toml::parse(s.file);
+    const toml::value& t = root.at(table);
+    return {s.file, static_cast<long>(t.at(key).location().line())};
+  } catch (const std::exception&) {
+    return {s.file, 0};
+  }
+}
+Where disc_where(const Scene& s, std::size_t i) {
+  try {
+    const toml::value root = toml::parse(s.file);
+    std::size_t tables = 0;
+    if (root.contains("disc")) {
+      const auto& a = root.at("disc").as_array();
+      if (i < a.size()) return {s.file, static_cast<long>(a[i].location().line())};
+      tables = a.size();
+    }
+    if (!root.contains("discs_file")) return {s.file, 0};
+    const std::string rel = toml::find<std::string>(root, "discs_file", "path");
+    const std::string csv = (std::filesystem::path(s.file).parent_path() / rel).string();
+    std::ifstream in(csv);
+    std::string text;
+    long ln = 0;
+    bool header = false;
+    std::size_t row = tables;
+    while (std::getline(in, text)) {
+      ++ln;
+      const auto b = text.find_first_not_of(" \t\r");
+      if (b == std::string::npos || text[0] == '#') continue;  // as read_disc_state skips them
+      if (!header) { header = true; continue; }
+      if (row++ == i) return {csv, ln};
+    }
+  } catch (const std::exception&) {
+  }
+  return {s.file, 0};
+}
+[[noreturn]] void refuse_disc(const Scene& s, std::size_t i, const std::string& key, const std::string& why) {
+  const Where w = disc_where(s, i);
+  throw InputError(w.file, w.line, key, why);
+}
 }  // namespace
 
 void check_scene_geometry(const Scene& s) {
@@ -25,10 +77,10 @@ void check_scene_geometry(const Scene& s) {
   for (std::size_t i = 0; i < s.discs.size(); ++i) {
     const DiscSpec& d = s.discs[i];
     if (W > 0 && (d.x < 0 || d.x >= W))
-      throw InputError(s.file, 0, "disc " + std::to_string(i) + " x",
+      refuse_disc(s, i, "disc " + std::to_string(i) + " x",
                        "x = " + num(d.x) + " m is outside the periodic domain [0, " + num(W) + ")");
     if (W > 0 && 4.0 * d.radius > W)
-      throw InputError(s.file, 0, "domain.periodic_width_m",
+      throw InputError(s.file, key_where(s, "domain", "periodic_width_m").line, "domain.periodic_width_m",
                        "the periodic width must be at least two diameters of the largest disc (disc " + std::to_string(i) + ")");
   }
   // Initial overlaps, through the same neighbour search the solver uses.
@@ -48,10 +100,10 @@ void check_scene_geometry(const Scene& s) {
       const double dy = discs.y[j] - discs.y[i];
       const double dist = std::hypot(dx, dy);
       if (dist < 1e-12 * (discs.radius[i] + discs.radius[j]))
-        throw InputError(s.file, 0, "disc " + std::to_string(i), "discs " + std::to_string(i) + " and " + std::to_string(j) + " have coincident centres");
+        refuse_disc(s, i, "disc " + std::to_string(i), "discs " + std::to_string(i) + " and " + std::to_string(j) + " have coincident centres");
       const double overlap = discs.radius[i] + discs.radius[j] - dist;
       if (overlap > s.max_overlap_fraction * std::min(discs.radius[i], discs.radius[j]))
-        throw InputError(s.file, 0, "disc " + std::to_string(i),
+        refuse_disc(s, i, "disc " + std::to_string(i),
                          "discs " + std::to_string(i) + " and " + std::to_string(j) + " overlap by " + num(overlap) +
                              " m, more than checks.max_overlap_fraction = " + num(s.max_overlap_fraction) + " of the smaller radius");
     }
@@ -67,7 +119,7 @@ void check_scene_geometry(const Scene& s) {
       for (int q = 0; q < n; ++q) worst = std::max(worst, d.radius - t[q].dist);
       const bool behind_saw = !flat && (d.y - w.oy) * w.ny < 0;
       if ((flat && side <= 0) || behind_saw || worst > s.max_overlap_fraction * d.radius)
-        throw InputError(s.file, 0, "wall " + w.name,
+        refuse_disc(s, i, "wall " + w.name,
                          "disc " + std::to_string(i) + " starts inside or behind the wall (overlap " + num(worst) + " m)");
     }
   }
@@ -92,6 +144,10 @@ double scene_critical_step(const Scene& s) {
 }
 
 void derive_time_step(Scene& s, long time_line) {
+  auto line_of = [&](const char* key) {  // the key's own line, else the [time] table's
+    const long l = key_where(s, "time", key).line;
+    return l > 0 ? l : time_line;
+  };
   s.dt_crit = scene_critical_step(s);
   if (!std::isfinite(s.dt_crit)) {
     // a single free disc: no contact can form; any step integrates free flight exactly
@@ -102,12 +158,12 @@ void derive_time_step(Scene& s, long time_line) {
   } else {
     s.dt = s.dt_given;
     if (s.dt > s.dt_crit && !s.allow_unstable_dt)
-      throw InputError(s.file, time_line, "time.dt_s",
+      throw InputError(s.file, line_of("dt_s"), "time.dt_s",
                        "dt_s = " + num(s.dt) + " s is above the critical step " + num(s.dt_crit) +
                            " s of the stiffest, lightest contact (set time.allow_unstable_dt = true only for stability studies)");
   }
   const double steps = std::ceil(s.duration / s.dt - 1e-9);
-  if (steps > 1e12) throw InputError(s.file, time_line, "time.duration_s", "needs " + num(steps) + " steps: more than 1e12");
+  if (steps > 1e12) throw InputError(s.file, line_of("duration_s"), "time.duration_s", "needs " + num(steps) + " steps: more than 1e12");
   s.steps = static_cast<long>(std::max(1.0, steps));
   if (s.output_interval == 0) s.output_interval = std::max(1L, s.steps / 1000);
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "clusters/catalogue.hpp"
 #include "core/time_step.hpp"
 #include "io/disc_state_csv.hpp"
 #include "io/text_file.hpp"
@@ -157,6 +158,69 @@ std::array<int, 2> read_bond(TomlTable& t, const Scene& s) {
   return b;
 }
 
+// [[cluster]]: a catalogue cluster placed at a centre and angle, moving as a rigid body.
+void read_cluster(TomlTable& t, Scene& s, double default_scale) {
+  const std::string type = t.text("type");
+  const clusters::ClusterType* ct = clusters::find_cluster_type(type);
+  if (!ct || type == "Single") {
+    std::string names;
+    for (const auto& c : clusters::catalogue()) names += (names.empty() ? "" : ", ") + c.name;
+    t.refuse("type", "\"" + type + "\" is not a cluster type; known: " + names);
+  }
+  const double x = t.number("x_m", Range::any()), y = t.number("y_m", Range::any());
+  const double angle = t.number("angle_deg", 0.0, Range::any()) * M_PI / 180.0;
+  const double scale = t.number("size_scale", default_scale, Range::positive());
+  const double vx = t.number("vx_m_s", 0.0, Range::any()), vy = t.number("vy_m_s", 0.0, Range::any());
+  const double om = t.number("omega_rad_s", 0.0, Range::any());
+  t.finish();
+  const auto centres = clusters::place(*ct, scale, Eigen::Vector2d(x, y), angle);
+  const double r = 0.5 * ct->disc_diameter_m * scale;
+  Scene::Cluster c;
+  c.shape = clusters::intact_shape(*ct);
+  const int index = static_cast<int>(s.clusters.size());
+  const int first = static_cast<int>(s.discs.size());
+  for (std::size_t k = 0; k < centres.size(); ++k) {
+    DiscSpec d;
+    d.radius = r;
+    d.x = centres[k].x();
+    d.y = centres[k].y();
+    if (s.periodic_width > 0) {  // a cluster may straddle the seam
+      const double image = std::floor(d.x / s.periodic_width);
+      d.x -= image * s.periodic_width;
+      d.x_image = static_cast<int>(image);
+    }
+    // rigid-body velocity: v + omega x (p - c)
+    d.vx = vx - om * (centres[k].y() - y);
+    d.vy = vy + om * (centres[k].x() - x);
+    d.omega = om;
+    d.theta = angle;
+    d.cluster = index;
+    c.discs.push_back(first + static_cast<int>(k));
+    c.shape.centres[k] = centres[k];
+    c.shape.radii[k] = r;
+    s.discs.push_back(d);
+  }
+  for (const auto& b : ct->bonds) s.bonds.push_back({first + b.first, first + b.second});
+  s.clusters.push_back(c);
+}
+
+void read_damage(TomlTable& t, Scene& s) {
+  DamageSettings& d = s.damage;
+  if (t.has("W0_J_m3")) {
+    d.sliding_work = true;
+    d.W0 = t.number("W0_J_m3", Range::positive());
+  }
+  if (t.has("max_bond_tension_N") || t.has("max_bond_shear_N")) {
+    d.overstress = true;
+    d.max_tension = t.number("max_bond_tension_N", d.max_tension, Range::positive());
+    d.max_shear = t.number("max_bond_shear_N", d.max_shear, Range::positive());
+  }
+  const std::string mode = t.text("declustering", "table", {"table", "rigidity"});
+  d.mode = clusters::parse_decluster_mode(mode);
+  if (!d.enabled()) t.refuse("W0_J_m3", "a [damage] table needs a criterion: W0_J_m3 and/or max_bond_tension_N / max_bond_shear_N");
+  t.finish();
+}
+
 void read_output(TomlTable& t, Scene& s) {
   s.output_interval = t.integer("interval_steps", 0, 1, 1000000000);
   s.state_times = t.numbers("state_times_s", Range::non_negative());
@@ -217,7 +281,13 @@ Scene load_scene(const std::string& path) {
     const DiscStateFile state = read_disc_state(full);
     s.discs.insert(s.discs.end(), state.discs.begin(), state.discs.end());
   }
-  if (s.discs.empty()) top.refuse("disc", "the scene has no discs: give [[disc]] tables or a [discs_file]");
+  double default_scale = 1.0;
+  if (auto cs = top.table("clusters")) {
+    default_scale = cs->number("size_scale", 1.0, Range::positive());
+    cs->finish();
+  }
+  for (auto& c : top.tables("cluster")) read_cluster(c, s, default_scale);
+  if (s.discs.empty()) top.refuse("disc", "the scene has no discs: give [[disc]] or [[cluster]] tables or a [discs_file]");
   for (auto& w : top.tables("wall")) s.walls.push_back(read_wall(w, s));
   s.bond_law = s.disc_law;
   if (auto bm = top.table("bond_material")) {
@@ -225,6 +295,8 @@ Scene load_scene(const std::string& path) {
     bm->finish();
   }
   for (auto& b : top.tables("bond")) s.bonds.push_back(read_bond(b, s));
+  if (auto d = top.table("damage")) read_damage(*d, s);
+  if (s.damage.enabled() && s.clusters.empty()) top.refuse("damage", "damage needs clusters ([[cluster]] tables)");
 
   if (auto o = top.table("output")) read_output(*o, s);
   if (auto c = top.table("checks")) read_checks(*c, s);

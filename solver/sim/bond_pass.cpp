@@ -31,6 +31,8 @@ void Simulation::bond_forces() {
     const double fn = bonds.kn * delta + cn * delta_dot;
     const double ft = -bonds.kt * bonds.xi[k] - ct * vt;
     viscous += (cn * delta_dot * delta_dot + ct * vt * vt) * dt;
+    bonds.fn[k] = fn;
+    bonds.ft[k] = ft;
     const double Fx = fn * nx - ft * ny, Fy = fn * ny + ft * nx;
     force_[i].fx -= Fx;
     force_[i].fy -= Fy;

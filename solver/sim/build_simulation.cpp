@@ -16,6 +16,7 @@ Simulation build_simulation(const Scene& s) {
   sim.settings.skin = s.skin;
   sim.settings.sort_discs = s.sort_discs;
   sim.settings.max_overlap_fraction = s.max_overlap_fraction;
+  sim.settings.thickness = s.thickness;
   sim.settings.max_energy_growth = s.max_energy_growth;
   sim.settings.energy_check_interval = static_cast<int>(s.energy_check_interval);
   for (const DiscSpec& d : s.discs) {
@@ -57,6 +58,22 @@ Simulation build_simulation(const Scene& s) {
       sim.bonds.add(b[0], b[1], std::hypot(dx, c.y - a.y), sim.discs.cluster[static_cast<std::size_t>(b[0])]);
     }
   }
+  // Clusters: their shapes and members; discs of a cluster can break when damage is on.
+  for (const Scene::Cluster& c : s.clusters) {
+    ClusterState cl;
+    cl.shape = c.shape;
+    for (const int d : c.discs) cl.members.push_back(d);
+    sim.clusters.clusters.push_back(cl);
+  }
+  sim.damage = s.damage;
+  if (s.damage.sliding_work)
+    for (const Scene::Cluster& c : s.clusters)
+      for (const int d : c.discs) {
+        const double r = s.discs[static_cast<std::size_t>(d)].radius;
+        sim.discs.break_work[static_cast<std::size_t>(d)] = s.damage.W0 * M_PI * r * r * s.thickness;  // Eq. 1: W0 V_i
+      }
+  if (s.damage.enabled() && s.damage.mode == clusters::DeclusterMode::table)
+    sim.table1 = std::make_shared<const clusters::DeclusteringTable>(clusters::load_table1(clusters::default_table1_path()));
   sim.walls = s.walls;
   // Discs touching a wall with glue = "touching" move with it from the start.
   for (Wall& w : sim.walls) {

@@ -13,6 +13,7 @@
 #include "io/json.hpp"
 #include "io/text_file.hpp"
 #include "io/vtk_writer.hpp"
+#include "observe/breakage.hpp"
 #include "sim/build_simulation.hpp"
 
 namespace dem2d {
@@ -37,12 +38,18 @@ namespace {
 std::string timeseries_header(const Simulation& sim) {
   std::string h = "step,time_s,kinetic_J,elastic_J,friction_dissipated_J,viscous_dissipated_J,external_work_J,"
                   "energy_residual_rel,contacts,disc_sliding_work_sum_J";
+  if (!sim.clusters.clusters.empty())
+    h += ",clusters,free_discs,breakage_factor_paper_d50,breakage_factor_mass_median,breaks";
   for (const Wall& w : sim.walls)
     h += "," + w.name + "_fx_N," + w.name + "_fy_N," + w.name + "_dx_m," + w.name + "_dy_m";
   return h + "\n";
 }
 
-std::string timeseries_row(Simulation& sim) {
+struct InitialSizes {
+  double paper_d50 = 0, median = 0;
+};
+
+std::string timeseries_row(Simulation& sim, const InitialSizes& initial) {
   sim.observe();
   const EnergyLedger& e = sim.ledger;
   double sw = 0;
@@ -51,6 +58,13 @@ std::string timeseries_row(Simulation& sim) {
   std::snprintf(b, sizeof b, "%lld,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.6e,%zu,%.12g", static_cast<long long>(sim.step_count()),
                 sim.time(), e.kinetic, e.elastic, e.friction, e.viscous, e.external, e.relative_residual(), sim.contact_count(), sw);
   std::string row = b;
+  if (!sim.clusters.clusters.empty()) {
+    const auto grains = current_grains(sim);
+    std::snprintf(b, sizeof b, ",%zu,%zu,%.12g,%.12g,%zu", sim.clusters.alive_count(), free_disc_count(sim),
+                  clusters::breakage_factor(initial.paper_d50, clusters::paper_d50(grains)),
+                  clusters::breakage_factor(initial.median, clusters::mass_median_size(grains)), sim.break_events.size());
+    row += b;
+  }
   for (const Wall& w : sim.walls) {
     std::snprintf(b, sizeof b, ",%.12g,%.12g,%.12g,%.12g", w.fx, w.fy, w.dx_total, w.dy_total);
     row += b;
@@ -71,6 +85,19 @@ std::map<std::string, std::string> state_meta(const Simulation& sim, const Scene
   return m;
 }
 
+std::string break_events_csv(const Simulation& sim) {
+  std::string out = "# dem2d breakage events: one row per disc leaving a cluster; criterion sliding_work (Eq. 1), overstress, or "
+                    "declustering (left without a rigid sub-assembly)\n"
+                    "step,time_s,disc_id,cluster,cluster_type,criterion,sliding_work_J,threshold_J,max_bond_tension_N,max_bond_shear_N\n";
+  char b[512];
+  for (const BreakEvent& e : sim.break_events) {
+    std::snprintf(b, sizeof b, "%lld,%.12g,%d,%d,%s,%s,%.12g,%.12g,%.12g,%.12g\n", e.step, e.time, e.disc_id, e.cluster, e.cluster_type.c_str(),
+                  e.criterion.c_str(), e.sliding_work, e.threshold_work, e.max_bond_tension, e.max_bond_shear);
+    out += b;
+  }
+  return out;
+}
+
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 }  // namespace
@@ -81,10 +108,16 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_seconds();
   Simulation sim = build_simulation(s);
+  InitialSizes initial;
+  if (!sim.clusters.clusters.empty()) {
+    const auto grains = current_grains(sim);
+    initial.paper_d50 = clusters::paper_d50(grains);
+    initial.median = clusters::mass_median_size(grains);
+  }
   std::string series = "# dem2d time series: " + s.file + "\n# units: time s, energies J, forces N, displacements m; "
                        "energy_residual_rel = (kinetic + elastic + dissipated - initial - external) / (|initial| + |external|)\n" +
                        timeseries_header(sim);
-  series += timeseries_row(sim);
+  series += timeseries_row(sim, initial);
   auto last_good = std::make_unique<Simulation>(sim);
   std::size_t last_good_len = series.size();
   std::vector<std::string> written;
@@ -103,7 +136,7 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
     if (sim.blow_up().detected) { blew_up = true; break; }
     const bool row_due = k % s.output_interval == 0 || k == s.steps;
     if (row_due) {
-      series += timeseries_row(sim);
+      series += timeseries_row(sim, initial);
       if (sim.ledger.relative_growth() > s.max_energy_growth) {
         blew_up = true;
         break;
@@ -148,6 +181,7 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
   }
   write("timeseries.csv", series);
   const Simulation& fin = blew_up ? *last_good : sim;
+  if (sim.damage.enabled()) write("breakage_events.csv", break_events_csv(fin));
   Json j;
   j.begin_object();
   j.field("scene", s.file).field("name", s.name).field("status", blew_up ? "blow-up" : "completed");

@@ -143,7 +143,11 @@ void Simulation::step() {
   after_kick();
   ++step_;
   time_ += settings.dt;
-  if (disp_bound_ > 0.5 * settings.skin) rebuild();
+  if (damage.enabled()) apply_damage();
+  if (disp_bound_ > 0.5 * settings.skin || topology_changed_) {
+    rebuild();
+    topology_changed_ = false;
+  }
   if (settings.energy_check_interval > 0 && step_ % settings.energy_check_interval == 0) check_energy();
 }
 

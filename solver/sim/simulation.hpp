@@ -11,10 +11,14 @@
 // observe() computes it without moving the discs, and the next step reuses it, so observing never
 // changes a trajectory.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "boundaries/wall.hpp"
+#include "clusters/cluster_set.hpp"
+#include "clusters/reference_tables.hpp"
+#include "damage/damage_settings.hpp"
 #include "contact/bonds.hpp"
 #include "contact/contact_law.hpp"
 #include "contact/neighbour_list.hpp"
@@ -30,6 +34,7 @@ struct SimulationSettings {
   ContactLaw disc_law;             // disc-disc contacts
   double skin = 0;                 // neighbour-list skin, m
   bool sort_discs = true;          // re-sort discs by cell at rebuilds (cache locality)
+  double thickness = 1e-3;          // m, out-of-plane (disc volume V = pi r^2 t, Eq. 1)
   double max_overlap_fraction = 0.5;  // blow-up: overlap above this fraction of the smaller radius
   // blow-up: (|kinetic| + elastic) above this factor times |initial| + |external work|
   double max_energy_growth = 100.0;
@@ -47,6 +52,10 @@ class Simulation {
   Discs discs;
   std::vector<Wall> walls;
   Bonds bonds;
+  ClusterSet clusters;                 // empty for a scene without clusters
+  DamageSettings damage;               // off unless the scene has a [damage] table
+  std::shared_ptr<const clusters::DeclusteringTable> table1;  // for declustering mode "table"
+  std::vector<BreakEvent> break_events;
   SimulationSettings settings;
   EnergyLedger ledger;
 
@@ -104,6 +113,7 @@ class Simulation {
   double glued_mass(const Wall& w) const;
   void bond_forces();
   void after_kick();
+  void apply_damage();
   void check_energy();
   void flag(const std::string& what);
 
@@ -116,6 +126,7 @@ class Simulation {
   std::int64_t step_ = 0;
   double time_ = 0;
   double disp_bound_ = 0;      // bound on disc displacement since the last rebuild, m
+  bool topology_changed_ = false;  // bonds broke: pairs of a former cluster may now touch
   double force_dt_ = 0;        // dt of the history increments (0 for F_0)
   // Collected by the kick of this step:
   double vmax2_ = 0, finite_probe_ = 0, gravity_power_ = 0;
