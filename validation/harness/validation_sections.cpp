@@ -9,6 +9,11 @@ const std::vector<Section>& report_sections() {
        "central-difference integrator, the walls and the periodic seam. Each check states its closed form and where its "
        "tolerance comes from (the solver-core issue, or the discretisation error of the scheme). The formulas are derived in "
        "the case sources under validation/analytic/ and in ../shared/reference/analytic_benchmarks.md."},
+      {"clusters", "Clusters, damage and declustering",
+       "Clusters of 3-7 discs joined by linear-elastic bonds (paper section I.A), the sliding-work damage criterion of Eq. 1 "
+       "(W_i >= W0 V_i), an overstress criterion on bond forces, and declustering by the paper's Table 1 (mode table) or by "
+       "maximal rigid sub-assemblies (mode rigidity). References: Table 1 as data (reference_data/), closed forms for "
+       "sliding work, conservation laws."},
   };
   return s;
 }
