@@ -9,15 +9,6 @@ double wall_envelope_distance(const Wall& w, double cx, double cy) {
   return w.shape == WallShape::flat ? d : d - w.height;
 }
 
-namespace {
-// Closest point of segment a-b to c: parameter s in [0, 1].
-double closest_on_segment(double ax, double ay, double bx, double by, double cx, double cy) {
-  const double ex = bx - ax, ey = by - ay;
-  const double s = ((cx - ax) * ex + (cy - ay) * ey) / (ex * ex + ey * ey);
-  return s < 0 ? 0 : (s > 1 ? 1 : s);
-}
-}  // namespace
-
 int wall_touches(const Wall& w, double periodic_width, double cx, double cy, double reach,
                  WallTouch* out, int max_out) {
   if (w.shape == WallShape::flat) {
@@ -34,35 +25,38 @@ int wall_touches(const Wall& w, double periodic_width, double cx, double cy, dou
   const double P = w.period, H = w.height;
   const double k0 = std::floor(u / P);
   int count = 0;
-  int last_tip = -1;
-  // Segments of teeth k0-1 .. k0+1: rising face (valley k -> tip k), falling face (tip k -> valley k+1).
+  // Each tooth k: a rising face (valley k -> tip k) and a falling face (tip k -> valley k+1). A face
+  // touches where the centre projects inside it; the convex tip touches only where the centre lies
+  // in its normal cone, i.e. beyond the end of both faces (otherwise the closer face carries the
+  // contact and the tip would count it twice); the concave valleys never do.
+  auto emit = [&](int feature, double px, double py, double dist) {
+    if (count >= max_out) return;
+    double wx = px + w.ox;
+    if (periodic_width > 0) wx += std::round((cx - wx) / periodic_width) * periodic_width;
+    out[count++] = {feature, wx, w.oy + s * py, dist};
+  };
   for (int dk = -1; dk <= 1; ++dk) {
     const double k = k0 + dk;
-    const double vx0 = k * P, tipx = k * P + 0.5 * P, vx1 = (k + 1) * P;
-    for (int face = 0; face < 2; ++face) {
-      const double ax = face == 0 ? vx0 : tipx, ay = face == 0 ? 0.0 : H;
-      const double bx = face == 0 ? tipx : vx1, by = face == 0 ? H : 0.0;
-      const double t = closest_on_segment(ax, ay, bx, by, u, v);
-      const double px = ax + t * (bx - ax), py = ay + t * (by - ay);
+    const double vx0 = k * P, tipx = k * P + 0.5 * P;
+    long tooth = static_cast<long>(k);
+    if (w.teeth > 0) tooth = ((tooth % w.teeth) + w.teeth) % w.teeth;
+    // projections on the rising face (vx0,0)->(tipx,H) and the falling face (tipx,H)->(tipx+P/2,0)
+    const double ex = 0.5 * P, len2 = ex * ex + H * H;
+    const double ta = ((u - vx0) * ex + v * H) / len2;
+    const double tb = ((u - tipx) * ex - (v - H) * H) / len2;
+    if (ta > 0 && ta < 1) {
+      const double px = vx0 + ta * ex, py = ta * H;
       const double dist = std::hypot(u - px, v - py);
-      if (dist >= reach) continue;
-      const bool at_tip = (face == 0 && t >= 1.0) || (face == 1 && t <= 0.0);
-      const bool at_valley = (face == 0 && t <= 0.0) || (face == 1 && t >= 1.0);
-      if (at_valley) continue;  // a concave corner: the adjacent face carries the contact
-      long tooth = static_cast<long>(k);
-      if (w.teeth > 0) tooth = ((tooth % w.teeth) + w.teeth) % w.teeth;
-      int feature;
-      if (at_tip) {
-        if (tooth == last_tip) continue;  // the tip seen from its second face
-        last_tip = static_cast<int>(tooth);
-        feature = 2 * static_cast<int>(tooth) + 1;
-      } else {
-        feature = 2 * (2 * static_cast<int>(tooth) + face);
-      }
-      if (count >= max_out) return count;
-      double wx = px + w.ox;
-      if (periodic_width > 0) wx += std::round((cx - wx) / periodic_width) * periodic_width;
-      out[count++] = {feature, wx, w.oy + s * py, dist};
+      if (dist < reach) emit(2 * (2 * static_cast<int>(tooth)), px, py, dist);
+    }
+    if (tb > 0 && tb < 1) {
+      const double px = tipx + tb * ex, py = H - tb * H;
+      const double dist = std::hypot(u - px, v - py);
+      if (dist < reach) emit(2 * (2 * static_cast<int>(tooth) + 1), px, py, dist);
+    }
+    if (ta >= 1 && tb <= 0) {
+      const double dist = std::hypot(u - tipx, v - H);
+      if (dist < reach) emit(2 * static_cast<int>(tooth) + 1, tipx, H, dist);
     }
   }
   return count;

@@ -13,7 +13,11 @@ void NeighbourList::configure(double periodic_width, double skin, bool sort_disc
 }
 
 void NeighbourList::restore(std::vector<std::int32_t> start, std::vector<std::int32_t> partner,
-                            std::vector<double> xi) {
+                            std::vector<double> xi, std::int64_t rebuilds) {
+  rebuilds_ = rebuilds;
+  old_start_.clear();
+  old_partner_.clear();
+  old_xi_.clear();
   start_ = std::move(start);
   partner_ = std::move(partner);
   xi_ = std::move(xi);

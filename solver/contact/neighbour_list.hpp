@@ -39,7 +39,7 @@ class NeighbourList {
   std::int64_t rebuild_count() const { return rebuilds_; }
 
   // Restores a previously saved list (checkpoints): the pairs and their history, exactly.
-  void restore(std::vector<std::int32_t> start, std::vector<std::int32_t> partner, std::vector<double> xi);
+  void restore(std::vector<std::int32_t> start, std::vector<std::int32_t> partner, std::vector<double> xi, std::int64_t rebuilds);
 
  private:
   void sort_by_cell(Discs& discs);

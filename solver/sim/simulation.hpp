@@ -69,6 +69,11 @@ class Simulation {
   // ledger's kinetic and elastic energy. Call before reading forces or whole-step velocities.
   void observe();
 
+  // The complete state at the current step (observes it first), and its restoration into a
+  // simulation built from the same scene: the continuation is bit-identical (sim/checkpoint.cpp).
+  std::string checkpoint();
+  void restore(const std::string& bytes);
+
   std::int64_t step_count() const { return step_; }
   double time() const { return time_; }
   const BlowUp& blow_up() const { return blow_up_; }
