@@ -8,10 +8,11 @@ namespace dem2d {
 
 int command_run(const std::vector<std::string>& args) {
   std::string scene_path, out;
-  bool quiet = false;
+  bool quiet = false, resume = false;
   for (std::size_t k = 0; k < args.size(); ++k) {
     if (args[k] == "--out" && k + 1 < args.size()) out = args[++k];
     else if (args[k] == "--quiet") quiet = true;
+    else if (args[k] == "--resume") resume = true;
     else if (!args[k].empty() && args[k][0] != '-' && scene_path.empty()) scene_path = args[k];
     else throw UsageError("run: unexpected argument '" + args[k] + "'");
   }
@@ -26,6 +27,7 @@ int command_run(const std::vector<std::string>& args) {
   RunOptions opt;
   opt.out_dir = out;
   opt.progress = !quiet;
+  opt.resume = resume;
   const int code = run_to_folder(scene, opt);
   if (code == 0 && !quiet) std::fprintf(stderr, "dem2d: %ld steps done; outputs in %s\n", scene.steps, out.c_str());
   return code;

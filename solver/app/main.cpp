@@ -11,7 +11,9 @@
 namespace {
 const char* kUsage =
     "usage:\n"
-    "  dem2d run SCENE.toml --out DIR [--quiet]   run a scene, write outputs into DIR\n"
+    "  dem2d run SCENE.toml --out DIR [--quiet] [--resume]\n"
+    "                                             run a scene, write outputs into DIR; --resume continues\n"
+    "                                             from DIR/checkpoint.bin, bit-identical to an uninterrupted run\n"
     "  dem2d check SCENE.toml                     check a scene file and print the derived time step\n"
     "  dem2d bench [--n N,...] [--steps S] [--state FILE] [--json FILE] [--write-state DIR]\n"
     "                                             throughput benchmark (particle-steps per second)\n"

@@ -51,6 +51,7 @@ struct Scene {
   long output_interval = 0;    // steps between time-series rows
   std::vector<double> state_times;  // s
   long vtk_interval = 0;       // steps; 0: no VTK
+  long checkpoint_interval = 0;  // steps between checkpoints (a multiple of output_interval); 0: default
   // [checks], [neighbours]
   double max_overlap_fraction = 0.5, max_energy_growth = 100.0;
   long energy_check_interval = 1000;

@@ -166,6 +166,9 @@ void derive_time_step(Scene& s, long time_line) {
   if (steps > 1e12) throw InputError(s.file, line_of("duration_s"), "time.duration_s", "needs " + num(steps) + " steps: more than 1e12");
   s.steps = static_cast<long>(std::max(1.0, steps));
   if (s.output_interval == 0) s.output_interval = std::max(1L, s.steps / 1000);
+  // checkpoints are taken at output rows: round up to a multiple of the output interval
+  const long every = s.checkpoint_interval > 0 ? s.checkpoint_interval : 20 * s.output_interval;
+  s.checkpoint_interval = ((every + s.output_interval - 1) / s.output_interval) * s.output_interval;
 }
 
 }  // namespace dem2d

@@ -225,6 +225,7 @@ void read_output(TomlTable& t, Scene& s) {
   s.output_interval = t.integer("interval_steps", 0, 1, 1000000000);
   s.state_times = t.numbers("state_times_s", Range::non_negative());
   s.vtk_interval = t.integer("vtk_interval_steps", 0, 0, 1000000000);
+  s.checkpoint_interval = t.integer("checkpoint_interval_steps", 0, 1, 1000000000000L);
   t.finish();
 }
 

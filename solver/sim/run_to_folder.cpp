@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <fstream>
+#include <iterator>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -9,6 +12,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "io/binary_stream.hpp"
 #include "io/disc_state_csv.hpp"
 #include "io/json.hpp"
 #include "io/text_file.hpp"
@@ -98,6 +102,32 @@ std::string break_events_csv(const Simulation& sim) {
   return out;
 }
 
+// FNV-1a, to recognise the scene a checkpoint belongs to.
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+std::string read_text_file_binary(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// SIGINT / SIGTERM: finish the step, write a checkpoint at the next output row, exit.
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { stop_signal = sig; }
+void install_stop_handlers() {
+  stop_signal = 0;
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+void restore_default_handlers() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 }  // namespace
@@ -118,20 +148,59 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
                        "energy_residual_rel = (kinetic + elastic + dissipated - initial - external) / (|initial| + |external|)\n" +
                        timeseries_header(sim);
   series += timeseries_row(sim, initial);
+  std::vector<std::string> written;
+  std::uint64_t next_state = 0;
+  long first_step = 1;
+  const std::string checkpoint_path = (dir / "checkpoint.bin").string();
+  const std::uint64_t scene_hash = fnv1a(read_text_file(s.file, 4u << 20));
+  if (opt.resume && fs::exists(checkpoint_path)) {
+    // the run loop's own state, then the simulation's
+    const std::string bytes = read_text_file_binary(checkpoint_path);
+    BinaryReader r(bytes);
+    std::uint64_t hash = 0;
+    std::string sim_bytes;
+    long step = 0;
+    r.get(hash);
+    if (hash != scene_hash) throw std::runtime_error(checkpoint_path + " was written for another version of " + s.file + ": cannot resume");
+    r.get(step);
+    r.get(series);
+    r.get(next_state);
+    std::uint64_t nw = 0;
+    r.get(nw);
+    written.resize(nw);
+    for (auto& w : written) r.get(w);
+    r.get(sim_bytes);
+    sim.restore(sim_bytes);
+    first_step = step + 1;
+    if (opt.progress) std::fprintf(stderr, "dem2d: resuming %s at step %ld\n", s.file.c_str(), step);
+  } else if (opt.resume && opt.progress) {
+    std::fprintf(stderr, "dem2d: no checkpoint in %s; starting from the beginning\n", opt.out_dir.c_str());
+  }
+  auto save_checkpoint = [&](long step) {
+    BinaryWriter w;
+    w.put(scene_hash);
+    w.put(step);
+    w.put(series);
+    w.put(next_state);
+    w.put(static_cast<std::uint64_t>(written.size()));
+    for (const auto& f : written) w.put(f);
+    w.put(sim.checkpoint());
+    write_file_atomic(checkpoint_path, w.bytes());
+  };
   auto last_good = std::make_unique<Simulation>(sim);
   std::size_t last_good_len = series.size();
-  std::vector<std::string> written;
-  std::size_t next_state = 0;
   std::vector<double> state_times = s.state_times;
   std::sort(state_times.begin(), state_times.end());
   double last_print = 0;
   auto write = [&](const std::string& name, const std::string& content) {
     write_file_atomic((dir / name).string(), content);
-    written.push_back(name);
+    if (std::find(written.begin(), written.end(), name) == written.end()) written.push_back(name);
   };
   if (s.vtk_interval > 0) fs::create_directories(dir / "vtk");
   bool blew_up = false;
-  for (long k = 1; k <= s.steps; ++k) {
+  int interrupted = 0;
+  install_stop_handlers();
+  for (long k = first_step; k <= s.steps; ++k) {
     sim.step();
     if (sim.blow_up().detected) { blew_up = true; break; }
     const bool row_due = k % s.output_interval == 0 || k == s.steps;
@@ -157,6 +226,13 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
       sim.observe();
       write(name, vtk_polydata(sim));
     }
+    if (row_due && (k % s.checkpoint_interval == 0 || stop_signal != 0) && k < s.steps) {
+      save_checkpoint(k);
+      if (stop_signal != 0) {
+        interrupted = stop_signal;
+        break;
+      }
+    }
     if (opt.progress && (k & 1023) == 0) {
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (el > 3.0 && el - last_print > 5.0) {
@@ -166,6 +242,12 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
                      sim.time(), el, el * (1 - frac) / frac);
       }
     }
+  }
+  restore_default_handlers();
+  if (interrupted) {
+    std::fprintf(stderr, "dem2d: stopped by signal %d at step %lld; checkpoint in %s (continue with --resume)\n", interrupted,
+                 static_cast<long long>(sim.step_count()), checkpoint_path.c_str());
+    return 128 + interrupted;
   }
   const double cpu = cpu_seconds() - cpu0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

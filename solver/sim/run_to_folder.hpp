@@ -16,8 +16,11 @@ namespace dem2d {
 struct RunOptions {
   std::string out_dir;
   bool progress = true;  // a progress line on stderr for runs longer than a few seconds
+  bool resume = false;   // continue from out_dir/checkpoint.bin (bit-identical to an uninterrupted run)
 };
 
+// A checkpoint (checkpoint.bin) is written atomically every time.checkpoint_interval_steps (at output
+// rows); SIGINT and SIGTERM write one and stop (exit code 128 + signal).
 // Returns the process exit code: 0 completed, 3 blow-up. Throws std::runtime_error on I/O failure.
 int run_to_folder(const Scene& scene, const RunOptions& options);
 

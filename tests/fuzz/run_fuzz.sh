@@ -17,10 +17,10 @@ mkdir -p "$OUT/obj" "$OUT/artifacts"
 
 CXXFLAGS=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
           -I"$ROOT/solver" -I/usr/include/eigen3 -I/usr/include -DDEM2D_SOURCE_DIR="\"$ROOT\"")
-# What load_scene and read_disc_state reach: the scene loader, I/O, discs, contact, walls; the CSV
-# writer in io/ refers to the simulation, so sim/ (and what it uses) is linked too.
-mapfile -t SOURCES < <(cd "$ROOT" && ls solver/scene/*.cpp solver/io/*.cpp solver/core/*.cpp solver/contact/*.cpp \
-                                       solver/boundaries/*.cpp solver/sim/*.cpp solver/clusters/*.cpp 2>/dev/null)
+# What load_scene and read_disc_state reach: the scene loader, I/O, discs, contact, walls, clusters;
+# the CSV writer in io/ refers to the simulation, which reaches most of the engine, so every solver
+# source except the command line (solver/app/) is compiled (unused code costs only build time).
+mapfile -t SOURCES < <(cd "$ROOT" && find solver -name '*.cpp' -not -path 'solver/app/*' | sort)
 
 echo "building ${#SOURCES[@]} solver sources with $CXX into $OUT ..."
 OBJS=()
