@@ -28,3 +28,6 @@ foreach(script ${DEM2D_CLI_TESTS})
     set_tests_properties(cli.${name} PROPERTIES LABELS "cli;fast" TIMEOUT 300)
   endif()
 endforeach()
+
+# The hostile-input corpus (tests/bad_input/cases.tsv): exit code 2, file:line:key:reason, nothing written.
+add_subdirectory(bad_input)

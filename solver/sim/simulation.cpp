@@ -165,7 +165,10 @@ void Simulation::after_kick() {
     }
   }
   double wall_speed = 0;
-  for (const Wall& w : walls) wall_speed = std::max(wall_speed, std::hypot(w.vx, w.vy));
+  // A wall's tangential motion does not move its envelope (candidates are a band along the normal);
+  // it matters only through the discs glued to it.
+  for (const Wall& w : walls)
+    wall_speed = std::max(wall_speed, w.glued_ids.empty() ? std::fabs(w.vx * w.nx + w.vy * w.ny) : std::hypot(w.vx, w.vy));
   disp_bound_ += (std::sqrt(vmax2_) + wall_speed) * settings.dt;
 }
 
