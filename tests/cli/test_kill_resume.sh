@@ -5,24 +5,24 @@
 set -u
 dem2d=$1; src=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-scene=$src/tests/cli/scenes/clusters_into_sawtooth.toml
+# a longer run of the same scene, so that 20 kills at most 0.3 s apart cannot reach its end
+sed 's/^duration_s = .*/duration_s = 1.0e-1/' "$src/tests/cli/scenes/clusters_into_sawtooth.toml" > "$tmp/scene.toml"
+scene=$tmp/scene.toml
 fail() { echo "FAIL: $*"; exit 1; }
 "$dem2d" run "$scene" --out "$tmp/ref" --quiet || fail "reference run"
 kills=0; attempts=0
 while :; do
   attempts=$((attempts + 1))
-  [ "$attempts" -le 400 ] || fail "did not finish after $attempts attempts"
+  [ "$attempts" -le 200 ] || fail "did not finish after $attempts attempts"
   "$dem2d" run "$scene" --out "$tmp/killed" --quiet --resume & pid=$!
   if [ "$kills" -lt 20 ]; then
-    sleep "$(python3 -c "import random; print(random.uniform(0.02, 0.35))")"
+    sleep "$(python3 -c "import random; print(random.uniform(0.05, 0.3))")"
     if kill -9 "$pid" 2> /dev/null; then kills=$((kills + 1)); fi
   fi
   wait "$pid"; code=$?
   if [ "$code" -eq 0 ]; then
-    [ "$kills" -ge 20 ] && break
-    rm -rf "$tmp/killed"                  # finished before 20 kills: start over, count again
-    kills=0
-    continue
+    [ "$kills" -ge 20 ] || fail "the run finished after only $kills kills"
+    break
   fi
   [ "$code" -eq 137 ] || fail "exit code $code"
 done
