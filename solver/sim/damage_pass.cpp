@@ -25,19 +25,16 @@ void Simulation::apply_damage() {
         sh = std::max(sh, std::fabs(bonds.ft[k]));
       }
   };
-  std::vector<std::uint8_t> by_overstress;
   if (damage.sliding_work)
     for (std::size_t i = 0; i < n; ++i)
       if (discs.sliding_work[i] >= discs.break_work[i]) broken[discs.cluster[i]].push_back(static_cast<std::int32_t>(i));
   if (damage.overstress) {
-    by_overstress.assign(n, 0);
     for (std::size_t k = 0; k < bonds.size(); ++k) {
       if (bonds.cluster[k] < 0 || static_cast<std::size_t>(bonds.cluster[k]) >= clusters.clusters.size()) continue;  // a plain [[bond]]
       if (-bonds.fn[k] <= damage.max_tension && std::fabs(bonds.ft[k]) <= damage.max_shear) continue;
       for (const std::int32_t e : {bonds.i[k], bonds.j[k]}) {
         auto& list = broken[discs.cluster[static_cast<std::size_t>(e)]];
         if (std::find(list.begin(), list.end(), e) == list.end()) list.push_back(e);
-        by_overstress[static_cast<std::size_t>(e)] = 1;
       }
     }
   }
@@ -52,7 +49,7 @@ void Simulation::apply_damage() {
     }
     std::sort(local.begin(), local.end());
     const clusters::DeclusterResult res = clusters::decluster(cl.shape, local, damage.mode, *table1);
-    for (const int k : local) {
+    auto record = [&](int k, const char* criterion) {
       const std::size_t i = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(cl.members[static_cast<std::size_t>(k)])]);
       BreakEvent e;
       e.step = step_;
@@ -60,28 +57,17 @@ void Simulation::apply_damage() {
       e.disc_id = discs.id[i];
       e.cluster = c;
       e.cluster_type = cl.shape.type_name;
-      const bool sw = damage.sliding_work && discs.sliding_work[i] >= discs.break_work[i];
-      e.criterion = sw ? "sliding_work" : "overstress";
+      e.criterion = criterion ? criterion
+                              : (damage.sliding_work && discs.sliding_work[i] >= discs.break_work[i] ? "sliding_work" : "overstress");
       e.sliding_work = discs.sliding_work[i];
       e.threshold_work = discs.break_work[i];
       bond_loads(i, e.max_bond_tension, e.max_bond_shear);
       break_events.push_back(e);
-    }
-    for (const int k : res.free_discs) {
-      if (std::binary_search(local.begin(), local.end(), k)) continue;
-      const std::size_t i = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(cl.members[static_cast<std::size_t>(k)])]);
-      BreakEvent e;
-      e.step = step_;
-      e.time = time_;
-      e.disc_id = discs.id[i];
-      e.cluster = c;
-      e.cluster_type = cl.shape.type_name;
-      e.criterion = "declustering";  // left without a rigid sub-assembly by the breaks above
-      e.sliding_work = discs.sliding_work[i];
-      e.threshold_work = discs.break_work[i];
-      bond_loads(i, e.max_bond_tension, e.max_bond_shear);
-      break_events.push_back(e);
-    }
+    };
+    for (const int k : local) record(k, nullptr);
+    // discs left without a rigid sub-assembly by the breaks above
+    for (const int k : res.free_discs)
+      if (!std::binary_search(local.begin(), local.end(), k)) record(k, "declustering");
     // 3. the new membership: the first fragment keeps the index, others get new ones
     const ClusterState old = cl;
     for (const int k : res.free_discs) {
