@@ -20,6 +20,8 @@ class BinaryWriter {
     put(static_cast<std::uint64_t>(s.size()));
     out_ += s;
   }
+  // One spelling for writing and reading (see BinaryReader::io): serialise(archive) functions.
+  template <class T> void io(const T& v) { put(v); }
   const std::string& bytes() const { return out_; }
 
  private:
@@ -44,6 +46,7 @@ class BinaryReader {
     s.assign(in_, pos_, n);
     pos_ += n;
   }
+  template <class T> void io(T& v) { get(v); }
   bool done() const { return pos_ == in_.size(); }
 
  private:

@@ -121,6 +121,10 @@ class Simulation {
   void apply_damage();
   void check_energy();
   void flag(const std::string& what);
+  // The checkpoint's field list, for BinaryWriter and BinaryReader alike (sim/checkpoint.cpp).
+  template <class A>
+  void transfer(A& a, std::vector<std::int32_t>& start, std::vector<std::int32_t>& partner, std::vector<double>& hist,
+                std::int64_t& rebuilds);
 
   std::vector<PackedState> packed_;
   std::vector<PackedForce> force_;
