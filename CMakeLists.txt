@@ -22,8 +22,7 @@ find_package(GSL REQUIRED)
 find_package(Boost 1.70 REQUIRED COMPONENTS unit_test_framework)
 find_package(toml11 REQUIRED)
 
+enable_testing()
 add_subdirectory(solver)
 add_subdirectory(validation)
-
-enable_testing()
 add_subdirectory(tests)
