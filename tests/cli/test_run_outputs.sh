@@ -32,4 +32,9 @@ printf '[time]\ndt_fraction = 0.1\n' > "$tmp/bad.toml"
 [ "$code" -eq 2 ] || fail "bad scene exit code $code"
 [ ! -e "$tmp/never" ] || fail "output folder created for a bad scene"
 grep -q "bad.toml" "$tmp/err" || fail "error does not name the file"
+# an output folder that cannot be created gives a clear error before the run starts (exit 2); as root
+# permissions do not stop us, so use a path under /proc
+"$dem2d" run "$src/validation/analytic/scenes/disc_on_incline.toml" --out /proc/dem2d_no_such_dir/out 2> "$tmp/err2"; code=$?
+[ "$code" -eq 2 ] || fail "unwritable output folder: exit code $code"
+grep -q "cannot create the output folder\|not writable" "$tmp/err2" || fail "unwritable output folder: unclear message"
 echo "PASS"
