@@ -178,6 +178,7 @@ void mass_conservation(CaseContext& c) {
 // displacement when the first disc broke (and the time of the break).
 struct DragBreak {
   double displacement = -1, threshold = 0, mu_N_over_kt = 0, N = 0, mu = 0;
+  std::vector<std::vector<double>> rows;  // slider displacement, W of the apex disc, threshold
 };
 
 DragBreak drag_until_break(double size_scale) {
@@ -222,7 +223,10 @@ DragBreak drag_until_break(double size_scale) {
   out.mu = s.walls[0].law.mu;
   out.mu_N_over_kt = out.mu * N / s.walls[0].law.kt;
   out.threshold = s.damage.W0 * M_PI * r * r * s.thickness;
-  for (long k = 0; k < 10 * s.steps && sim.break_events.empty(); ++k) sim.step();
+  for (long k = 0; k < 10 * s.steps && sim.break_events.empty(); ++k) {
+    sim.step();
+    if (k % 50 == 0) out.rows.push_back({sim.walls[1].dx_total - x0, sim.discs.sliding_work[static_cast<std::size_t>(sim.index_of_id()[2])], out.threshold});
+  }
   if (!sim.break_events.empty()) out.displacement = sim.walls[1].dx_total - x0;
   return out;
 }
@@ -234,6 +238,14 @@ void drag_break(CaseContext& c) {
   c.relative("first_break_distance", "slider displacement at the first break (C3 apex disc)", a.displacement, predicted, 1e-2, "m",
              "Eq. 1-3: the apex disc slides under N; it breaks when mu N s = W0 V_i, s = displacement - mu N / kt",
              "issue 'clusters' case 4: within 1 %");
+  std::vector<std::vector<double>> rows = a.rows;
+  for (auto r : b.rows) rows.push_back({r[0], r[1], r[2], 2.0});
+  for (auto& r : rows) if (r.size() == 3) r.push_back(1.0);
+  c.write_csv("drag_break.csv", "slider_displacement_m,apex_sliding_work_J,threshold_W0_V_J,size_scale", rows);
+  c.figure("drag_break", "Sliding work of the apex disc of a dragged C3 until it breaks",
+           "Sliding work W_3 of the disc a C3 slides on, against the slider displacement, for size scale 1 and 2, until the "
+           "first break; the dashed lines are the thresholds W0 V_3 of Eq. 1 (four times higher for the disc twice as large).",
+           "reports/figures/drag_break.gp");
   c.relative("size_scaling", "sliding distance to break, size scale 2 over size scale 1", (b.displacement - b.mu_N_over_kt) / (a.displacement - a.mu_N_over_kt),
              4.0, 1e-2, "-", "Eq. 1: W_max = W0 V_i, V_i proportional to r^2 (equal work rate mu N v)", "issue 'clusters' case 5: within 1 %");
 }
