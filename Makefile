@@ -6,7 +6,8 @@ JOBS ?= $(shell nproc)
 BUILD ?= build
 CASES ?=
 
-.PHONY: all deps build report test bench sanitize clean
+.PHONY: all deps build report test bench sanitize fuzz clean
+FUZZ_SECONDS ?= 60
 
 all: build
 
@@ -32,6 +33,10 @@ sanitize: deps
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEM2D_SANITIZE=ON > /dev/null
 	@cmake --build build-sanitize -j $(JOBS)
 	@cd build-sanitize && ctest --output-on-failure -j $(JOBS) -LE slow
+
+# libFuzzer (clang) on the scene and disc-state readers, FUZZ_SECONDS each; fails on any finding
+fuzz: deps
+	@bash tests/fuzz/run_fuzz.sh $(FUZZ_SECONDS)
 
 clean:
 	@rm -rf $(BUILD) build-sanitize

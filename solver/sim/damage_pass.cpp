@@ -40,7 +40,9 @@ void Simulation::apply_damage() {
   }
   if (broken.empty()) return;
   // 2. decluster each cluster once, with all of its broken discs
-  for (auto& [c, list] : broken) {
+  for (auto& entry : broken) {
+    const std::int32_t c = entry.first;  // (a structured binding cannot be captured by a lambda in C++17)
+    const std::vector<std::int32_t>& list = entry.second;
     ClusterState& cl = clusters.clusters[static_cast<std::size_t>(c)];
     std::vector<int> local;
     for (const std::int32_t i : list) {

@@ -1,48 +1,17 @@
-// libFuzzer target: the disc-state CSV reader. The input is written to a temporary file and loaded with
-// dem2d::read_disc_state; a refusal (dem2d::InputError) is the expected outcome for bad input. Any other
-// exception escaping, a crash or a sanitizer report is a finding. Built by tests/fuzz/run_fuzz.sh.
-#include <unistd.h>
-
-#include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <exception>
-#include <string>
-
-#include "scene/input_error.hpp"
+// libFuzzer target: the disc-state CSV reader. The input is written to a temporary file and loaded
+// with dem2d::read_disc_state; a refusal (dem2d::InputError) is the expected outcome for bad input.
+// Any other exception escaping, a crash or a sanitizer report is a finding. Built by run_fuzz.sh.
+#include "fuzz_input_file.hpp"
 #include "io/disc_state_csv.hpp"
-
-namespace {
-const std::string& temp_path();
-void remove_temp() { ::unlink(temp_path().c_str()); }
-const std::string& temp_path() {
-  // never destroyed, so the atexit clean-up can still read it
-  static const std::string* const path = [] {
-    const char* dir = std::getenv("TMPDIR");
-    std::string tmpl = std::string(dir && *dir ? dir : "/tmp") + "/dem2d_fuzz_state_XXXXXX.csv";
-    const int fd = ::mkstemps(tmpl.data(), 4);
-    if (fd < 0) std::abort();
-    ::close(fd);
-    return new std::string(tmpl);
-  }();
-  static const bool registered = (std::atexit(remove_temp), true);
-  (void)registered;
-  return *path;
-}
-}  // namespace
+#include "scene/input_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string& path = temp_path();
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) std::abort();
-  if (size && std::fwrite(data, 1, size, f) != size) std::abort();
-  std::fclose(f);
+  const std::string& path = fuzz::write_input("state", ".csv", data, size);
   try {
     const dem2d::DiscStateFile s = dem2d::read_disc_state(path);
     (void)s;
   } catch (const dem2d::InputError&) {
-    // refused: fine
+    // refused: fine; anything else propagates and libFuzzer reports it as a crash
   }
-  // anything else propagates: libFuzzer reports an uncaught exception as a crash
   return 0;
 }

@@ -154,6 +154,12 @@ for t in scene state; do
   runs=$(grep -oE '^#[0-9]+' "$log" | tail -1 | tr -d '#')
   crashes=$(grep -oE 'oom/timeout/crash: [0-9]+/[0-9]+/[0-9]+' "$log" | tail -1 | sed 's/.* //')
   echo "fuzz_$t: $SECS s, ${runs:-?} inputs tried, oom/timeout/crash: ${crashes:-0/0/0} (exit code $rc)"
+  ncrash=${crashes##*/}
+  if [[ ${ncrash:-0} -gt 0 ]]; then found=1; fi
   # distinct findings: sanitizer summaries and uncaught exceptions, with where they happened
   grep -hE 'SUMMARY: |uncaught exception|deadly signal|out-of-memory|timeout after' "$log" | sort | uniq -c | sort -rn | head -10 || true
 done
+if [[ ${found:-0} -ne 0 ]]; then
+  echo "run_fuzz.sh: crashes found (artifacts in $OUT/artifacts/): minimise them and add them to tests/bad_input" >&2
+  exit 1
+fi
