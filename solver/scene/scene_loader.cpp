@@ -52,13 +52,11 @@ void read_domain(TomlTable& t, Scene& s) {
 void read_material(TomlTable& t, Scene& s) {
   s.density = t.number("density_kg_m3", Range::positive());
   s.thickness = t.number("thickness_m", Range::positive());
-  ContactLaw none;
   s.disc_law.kn = t.number("kn_N_m", Range::positive());
   s.disc_law.kt = t.number("kt_N_m", Range::positive());
   s.disc_law.mu = t.number("friction", Range::non_negative());
   s.disc_law.zeta_n = t.number("damping_ratio", Range::closed(0, 1));
   s.disc_law.zeta_t = t.number("tangential_damping_ratio", s.disc_law.zeta_n, Range::closed(0, 1));
-  (void)none;
   t.finish();
 }
 

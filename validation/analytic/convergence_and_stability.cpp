@@ -18,8 +18,7 @@ namespace dem2d::validation {
 
 namespace {
 
-double overlap_error(double zeta, int steps_per_period, double* order_data = nullptr) {
-  (void)order_data;
+double overlap_error(double zeta, int steps_per_period) {
   Scene s = load_validation_scene("analytic/scenes/disc_onto_flat_wall.toml");
   const double g = 1e5;  // a strong body force, so the static overlap is well resolved in double precision
   s.gy = -g;
