@@ -13,6 +13,8 @@
 #include "scene/input_error.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_checks.hpp"
+#include "scene/sample_generation.hpp"
+#include "scene/scene_clusters.hpp"
 #include "scene/toml_reader.hpp"
 
 namespace dem2d {
@@ -173,35 +175,36 @@ void read_cluster(TomlTable& t, Scene& s, double default_scale) {
   const double vx = t.number("vx_m_s", 0.0, Range::any()), vy = t.number("vy_m_s", 0.0, Range::any());
   const double om = t.number("omega_rad_s", 0.0, Range::any());
   t.finish();
-  const auto centres = clusters::place(*ct, scale, Eigen::Vector2d(x, y), angle);
-  const double r = 0.5 * ct->disc_diameter_m * scale;
-  Scene::Cluster c;
-  c.shape = clusters::intact_shape(*ct);
-  const int index = static_cast<int>(s.clusters.size());
-  const int first = static_cast<int>(s.discs.size());
-  for (std::size_t k = 0; k < centres.size(); ++k) {
-    DiscSpec d;
-    d.radius = r;
-    d.x = centres[k].x();
-    d.y = centres[k].y();
-    if (s.periodic_width > 0) {  // a cluster may straddle the seam
-      const double image = std::floor(d.x / s.periodic_width);
-      d.x -= image * s.periodic_width;
-      d.x_image = static_cast<int>(image);
-    }
-    // rigid-body velocity: v + omega x (p - c)
-    d.vx = vx - om * (centres[k].y() - y);
-    d.vy = vy + om * (centres[k].x() - x);
-    d.omega = om;
-    d.theta = angle;
-    d.cluster = index;
-    c.discs.push_back(first + static_cast<int>(k));
-    c.shape.centres[k] = centres[k];
-    c.shape.radii[k] = r;
-    s.discs.push_back(d);
+  add_cluster(s, *ct, scale, Eigen::Vector2d(x, y), angle, vx, vy, om);
+}
+
+// [[sample]]: random grains without overlap in a region (scene/sample_generation.hpp).
+void read_sample(TomlTable& t, Scene& s, double default_scale) {
+  SampleSpec spec;
+  spec.grains = t.text("grains");
+  if (spec.grains != "CMIX" && !clusters::find_cluster_type(spec.grains)) {
+    std::string names = "CMIX, Single";
+    for (const auto& c : clusters::catalogue()) names += ", " + c.name;
+    t.refuse("grains", "\"" + spec.grains + "\" is not a grain type; known: " + names);
   }
-  for (const auto& b : ct->bonds) s.bonds.push_back({first + b.first, first + b.second});
-  s.clusters.push_back(c);
+  spec.count = static_cast<int>(t.integer("count", 0, 1, 1000000));
+  if (!t.has("count")) t.refuse("count", "is required (the number of grains)");
+  const std::vector<double> region = t.numbers("region_m", Range::any());
+  if (region.size() != 4 || !(region[2] > region[0]) || !(region[3] > region[1]))
+    t.refuse("region_m", "must be [x0, y0, x1, y1] with x1 > x0 and y1 > y0 (m)");
+  spec.x0 = region[0];
+  spec.y0 = region[1];
+  spec.x1 = region[2];
+  spec.y1 = region[3];
+  spec.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0, 4294967295L));
+  spec.size_scale = t.number("size_scale", default_scale, Range::positive());
+  spec.max_attempts = t.integer("max_attempts", 10000, 1, 100000000);
+  t.finish();
+  try {
+    generate_sample(s, spec);
+  } catch (const std::runtime_error& e) {
+    t.refuse("count", e.what());
+  }
 }
 
 void read_damage(TomlTable& t, Scene& s) {
@@ -322,7 +325,8 @@ Scene load_scene(const std::string& path) {
     cs->finish();
   }
   for (auto& c : top.tables("cluster")) read_cluster(c, s, default_scale);
-  if (s.discs.empty()) top.refuse("disc", "the scene has no discs: give [[disc]] or [[cluster]] tables or a [discs_file]");
+  for (auto& g : top.tables("sample")) read_sample(g, s, default_scale);
+  if (s.discs.empty()) top.refuse("disc", "the scene has no discs: give [[disc]], [[cluster]] or [[sample]] tables or a [discs_file]");
   for (auto& w : top.tables("wall")) s.walls.push_back(read_wall(w, s));
   s.bond_law = s.disc_law;
   if (auto bm = top.table("bond_material")) {
