@@ -12,7 +12,6 @@ namespace dem2d {
 
 void Simulation::apply_damage() {
   if (clusters.clusters.empty()) return;
-  sync_discs();
   const std::size_t n = discs.size();
   // 1. which discs break (criteria only decide that)
   std::map<std::int32_t, std::vector<std::int32_t>> broken;  // cluster -> disc indices
@@ -39,6 +38,7 @@ void Simulation::apply_damage() {
     }
   }
   if (broken.empty()) return;
+  sync_discs();  // only now: the criteria need no positions, the bond bookkeeping below does
   // 2. decluster each cluster once, with all of its broken discs
   for (auto& entry : broken) {
     const std::int32_t c = entry.first;  // (a structured binding cannot be captured by a lambda in C++17)
