@@ -22,7 +22,9 @@ file(GLOB DEM2D_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test
 foreach(script ${DEM2D_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:dem2d> ${PROJECT_SOURCE_DIR})
-  if(name STREQUAL "test_memcheck" OR name STREQUAL "test_kill_resume")
+  if(name STREQUAL "test_disk_full")
+    set_tests_properties(cli.${name} PROPERTIES LABELS "cli;slow" TIMEOUT 300 SKIP_RETURN_CODE 77)  # needs mount (root)
+  elseif(name STREQUAL "test_memcheck" OR name STREQUAL "test_kill_resume")
     set_tests_properties(cli.${name} PROPERTIES LABELS "cli;slow" TIMEOUT 600)  # valgrind / timing; not under ASan
   else()
     set_tests_properties(cli.${name} PROPERTIES LABELS "cli;fast" TIMEOUT 300)
