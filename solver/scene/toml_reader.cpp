@@ -67,6 +67,18 @@ long TomlTable::line_of(const std::string& key) const {
   return has(key) ? static_cast<long>(value_->as_table().at(key).location().line()) : line();
 }
 
+void TomlTable::refuse_missing(const std::string& key, const std::string& what) const {
+  // a key of the table that is nobody's and looks like a misspelling of the missing one
+  for (const auto& kv : value_->as_table()) {
+    if (asked_.count(kv.first)) continue;
+    const std::size_t d = edit_distance(kv.first, key);
+    if (d > 0 && d <= std::max<std::size_t>(2, key.size() / 3))
+      throw InputError(file_, static_cast<long>(kv.second.location().line()), full(kv.first),
+                       "unknown key; did you mean '" + key + "'? ('" + full(key) + "' is required: " + what + ")");
+  }
+  refuse(key, "is required (" + what + ")");
+}
+
 void TomlTable::refuse(const std::string& key, const std::string& why) const {
   throw InputError(file_, line_of(key), full(key), why);
 }
@@ -86,7 +98,7 @@ double TomlTable::as_number(const std::string& key, const toml::value& v) const 
 }
 
 double TomlTable::number(const std::string& key, Range range) {
-  if (!has(key)) refuse(key, "is required (a number in " + range.describe() + ")");
+  if (!has(key)) refuse_missing(key, "a number in " + range.describe());
   const double x = as_number(key, get(key));
   if (!range.contains(x)) refuse(key, fmt(x) + " is outside the allowed range " + range.describe());
   return x;
@@ -126,7 +138,7 @@ std::string TomlTable::text(const std::string& key, const std::string& fallback,
 }
 
 std::string TomlTable::text(const std::string& key) {
-  if (!has(key)) refuse(key, "is required (a string)");
+  if (!has(key)) refuse_missing(key, "a string");
   return text(key, "");
 }
 
@@ -138,7 +150,7 @@ std::array<double, 2> TomlTable::pair(const std::string& key, std::array<double,
 }
 
 std::array<double, 2> TomlTable::pair(const std::string& key) {
-  if (!has(key)) refuse(key, "is required (an array of two numbers)");
+  if (!has(key)) refuse_missing(key, "an array of two numbers");
   return pair(key, {0, 0});
 }
 

@@ -49,6 +49,8 @@ class TomlTable {
   std::vector<TomlTable> tables(const std::string& key);                        // array of tables
 
   [[noreturn]] void refuse(const std::string& key, const std::string& why) const;
+  // A required key is absent: names a misspelt key of the table if there is one, else the table.
+  [[noreturn]] void refuse_missing(const std::string& key, const std::string& what) const;
   // Refuses every key not read so far (call after reading all keys).
   void finish() const;
 

@@ -267,9 +267,9 @@ BOOST_AUTO_TEST_CASE(misspelt_key_gets_a_suggestion) {
     expect_refusal("misspelt_table.toml", t, line_of(t, "[ouput]"), "ouput", "did you mean 'output'?");
   }
   {
-    // a misspelt required key: the required one is reported missing
+    // a misspelt required key: the misspelling is named, on its line, with the required key
     const std::string t = replace(kBase, "friction = 0.4", "frction = 0.4");
-    expect_refusal("misspelt_required.toml", t, line_of(t, "[material]"), "material.friction", "is required");
+    expect_refusal("misspelt_required.toml", t, line_of(t, "frction"), "material.frction", "did you mean 'friction'?");
   }
 }
 
