@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages dem2d needs, only those missing. Idempotent; needs root (or sudo).
 set -euo pipefail
-pkgs=(build-essential cmake git libeigen3-dev libgsl-dev libboost-test-dev libtoml11-dev gnuplot-nox valgrind clang libclang-rt-14-dev)
+pkgs=(build-essential cmake git libeigen3-dev libgsl-dev libboost-test-dev libtoml11-dev gnuplot-nox fonts-dejavu-core valgrind clang libclang-rt-14-dev)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
