@@ -8,10 +8,11 @@ namespace dem2d {
 class InputError : public std::runtime_error {
  public:
   InputError(const std::string& file, long line, const std::string& key, const std::string& why)
-      : std::runtime_error(format(file, line, key, why)), file_(file), line_(line), key_(key) {}
+      : std::runtime_error(format(file, line, key, why)), file_(file), line_(line), key_(key), why_(why) {}
   const std::string& file() const { return file_; }
   long line() const { return line_; }
   const std::string& key() const { return key_; }
+  const std::string& why() const { return why_; }
 
  private:
   static std::string format(const std::string& file, long line, const std::string& key, const std::string& why) {
@@ -23,7 +24,7 @@ class InputError : public std::runtime_error {
   }
   std::string file_;
   long line_;
-  std::string key_;
+  std::string key_, why_;
 };
 
 }  // namespace dem2d

@@ -316,7 +316,12 @@ Scene load_scene(const std::string& path) {
     const std::string rel = f->text("path");
     f->finish();
     const auto full = (std::filesystem::path(path).parent_path() / rel).string();
-    const DiscStateFile state = read_disc_state(full);
+    DiscStateFile state;
+    try {
+      state = read_disc_state(full);
+    } catch (const InputError& e) {  // say which scene asked for the file
+      throw InputError(e.file(), e.line(), e.key(), e.why() + " (read for " + path + ":" + std::to_string(f->line_of("path")) + ", discs_file.path)");
+    }
     s.discs.insert(s.discs.end(), state.discs.begin(), state.discs.end());
   }
   double default_scale = 1.0;
