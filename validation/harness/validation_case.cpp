@@ -23,26 +23,25 @@ Check& CaseContext::add(Check c) {
   return checks.back();
 }
 
-Check& CaseContext::relative(const std::string& id, const std::string& title, double measured, double reference, double tolerance,
-                             const std::string& unit, const std::string& rs, const std::string& ts) {
+Check& CaseContext::within(const std::string& id, const std::string& title, double measured, double reference, double tolerance,
+                           const std::string& unit, const std::string& rs, const std::string& ts, const char* mode, double error) {
   Check c;
   c.id = id; c.title = title; c.measured = measured; c.reference = reference; c.tolerance = tolerance; c.unit = unit;
-  c.tolerance_mode = "relative";
-  c.error = std::fabs(measured - reference) / std::fabs(reference);
+  c.tolerance_mode = mode;
+  c.error = error;
   c.pass = std::isfinite(c.error) && c.error <= tolerance;
   c.reference_source = rs; c.tolerance_source = ts;
   return add(c);
 }
 
+Check& CaseContext::relative(const std::string& id, const std::string& title, double measured, double reference, double tolerance,
+                             const std::string& unit, const std::string& rs, const std::string& ts) {
+  return within(id, title, measured, reference, tolerance, unit, rs, ts, "relative", std::fabs(measured - reference) / std::fabs(reference));
+}
+
 Check& CaseContext::absolute(const std::string& id, const std::string& title, double measured, double reference, double tolerance,
                              const std::string& unit, const std::string& rs, const std::string& ts) {
-  Check c;
-  c.id = id; c.title = title; c.measured = measured; c.reference = reference; c.tolerance = tolerance; c.unit = unit;
-  c.tolerance_mode = "absolute";
-  c.error = std::fabs(measured - reference);
-  c.pass = std::isfinite(c.error) && c.error <= tolerance;
-  c.reference_source = rs; c.tolerance_source = ts;
-  return add(c);
+  return within(id, title, measured, reference, tolerance, unit, rs, ts, "absolute", std::fabs(measured - reference));
 }
 
 Check& CaseContext::bound(const std::string& id, const std::string& title, double measured, double bound, bool at_most,

@@ -52,6 +52,9 @@ class CaseContext {
 
  private:
   Check& add(Check c);
+  // error <= tolerance, with the error already computed in the given mode
+  Check& within(const std::string& id, const std::string& title, double measured, double reference, double tolerance,
+                const std::string& unit, const std::string& rs, const std::string& ts, const char* mode, double error);
   std::string case_id_, section_, data_dir_;
 };
 
