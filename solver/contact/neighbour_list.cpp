@@ -76,7 +76,7 @@ bool NeighbourList::rebuild(Discs& d) {
     int cy = static_cast<int>((d.y[i] - y0_) * inv_cy);
     cx = std::clamp(cx, 0, ncx_ - 1);
     cy = std::clamp(cy, 0, ncy_ - 1);
-    cell_of_[i] = cy * ncx_ + cx;
+    cell_of_[i] = cell_id(cx, cy);
   }
   const std::size_t ncell = static_cast<std::size_t>(ncx_) * static_cast<std::size_t>(ncy_);
   counts_.assign(ncell + 1, 0);
@@ -104,6 +104,20 @@ bool NeighbourList::rebuild(Discs& d) {
   return resorted;
 }
 
+int NeighbourList::cell_id(int cx, int cy) const {
+  const int strip = cx / kStripCells, x0 = strip * kStripCells;
+  const int strip_width = std::min(kStripCells, ncx_ - x0);
+  return x0 * ncy_ + cy * strip_width + (cx - x0);
+}
+
+void NeighbourList::cell_coords(int id, int& cx, int& cy) const {
+  const int strip = id / (kStripCells * ncy_), x0 = strip * kStripCells;
+  const int strip_width = std::min(kStripCells, ncx_ - x0);
+  const int rest = id - x0 * ncy_;
+  cy = rest / strip_width;
+  cx = x0 + rest % strip_width;
+}
+
 void NeighbourList::sort_by_cell(Discs& d) {
   for (auto* v : {&d.x, &d.y, &d.theta, &d.vx, &d.vy, &d.omega, &d.radius,
                   &d.mass, &d.inv_mass, &d.inv_inertia, &d.sliding_work, &d.break_work})
@@ -128,7 +142,8 @@ void NeighbourList::build_pairs(const Discs& d) {
   for (std::size_t i = 0; i < n; ++i) {
     start_[i] = static_cast<std::int32_t>(partner_.size());
     const int c = cell_of_[i];
-    const int cx = c % ncx_, cy = c / ncx_;
+    int cx, cy;
+    cell_coords(c, cx, cy);
     const double xi = d.x[i], yi = d.y[i], ri = d.radius[i] + skin_;
     const std::int32_t cli = d.cluster[i];
     auto consider = [&](std::int32_t j) {
@@ -171,7 +186,7 @@ void NeighbourList::build_pairs(const Discs& d) {
         if (!periodic) continue;
         nx = (nx + ncx_) % ncx_;
       }
-      const std::size_t nc = static_cast<std::size_t>(ny * ncx_ + nx);
+      const std::size_t nc = static_cast<std::size_t>(cell_id(nx, ny));
       for (std::int32_t p = cell_start_[nc]; p < cell_start_[nc + 1]; ++p) consider(disc_at(p));
     }
   }

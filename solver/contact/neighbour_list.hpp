@@ -6,8 +6,11 @@
 // Each listed pair carries the tangential history xi of its contact; xi is zero while the discs do
 // not touch and survives rebuilds and re-sorting of the discs.
 //
-// On rebuild the discs may be re-sorted by cell (rows of cells, x fastest) so that neighbours sit
-// close in memory; `order()` then gives, for every new index, the old index.
+// On rebuild the discs may be re-sorted by cell so that neighbours sit close in memory; `order()`
+// then gives, for every new index, the old index. Cells are numbered in vertical strips of
+// kStripCells columns (rows within a strip, x fastest), so that the cells a row's stencil reaches
+// stay within a few kB at any domain width; plain rows of a wide domain do not fit the L1 cache
+// (bench at N = 10800: 80 cells per row).
 #include <cstdint>
 #include <vector>
 
@@ -46,6 +49,9 @@ class NeighbourList {
   void restore(std::vector<std::int32_t> start, std::vector<std::int32_t> partner, std::vector<double> xi, std::int64_t rebuilds);
 
  private:
+  static constexpr int kStripCells = 16;
+  int cell_id(int cx, int cy) const;
+  void cell_coords(int id, int& cx, int& cy) const;
   void sort_by_cell(Discs& discs);
   void build_pairs(const Discs& discs);
   void carry_history(bool resorted);
