@@ -118,6 +118,7 @@ void Simulation::restore(const std::string& bytes) {
   index_of_id_.resize(discs.size());
   for (std::size_t i = 0; i < discs.size(); ++i) index_of_id_[static_cast<std::size_t>(discs.id[i])] = static_cast<std::int32_t>(i);
   pack_state();
+  index_pair_masses();
   forces_ready_ = true;
   soa_stale_ = false;
   topology_changed_ = false;

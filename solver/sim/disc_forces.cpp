@@ -15,6 +15,7 @@ void Simulation::disc_forces() {
   const std::int32_t* start = nlist_.start().data();
   const std::int32_t* partner = nlist_.partner().data();
   double* hist = nlist_.history().data();
+  const double* msq = pair_meff_sqrt_.data();
   const ContactLaw law = settings.disc_law;
   const double dt = force_dt_, w = settings.periodic_width, half_w = 0.5 * w;
   const double cn0 = 2.0 * law.zeta_n * std::sqrt(law.kn), ct0 = 2.0 * law.zeta_t * std::sqrt(law.kt);
@@ -51,7 +52,7 @@ void Simulation::disc_forces() {
       const double rvx = pj.vx - pi.vx, rvy = pj.vy - pi.vy;
       const double delta_dot = -(rvx * nx + rvy * ny);
       const double vt = -rvx * ny + rvy * nx - (pi.om * pi.r + pj.om * pj.r);
-      const double meff_sqrt = 1.0 / std::sqrt(pi.im + pj.im);  // m_eff = 1 / (1/m_i + 1/m_j)
+      const double meff_sqrt = msq[k];  // sqrt(m_eff), m_eff = 1 / (1/m_i + 1/m_j)
       const ContactForce c = contact_force(delta, delta_dot, vt, dt, cn0 * meff_sqrt, ct0 * meff_sqrt, law, hist[k]);
       // force on j: fn n + ft t; on i the opposite; torque -r ft on both
       const double Fx = c.fn * nx - c.ft * ny, Fy = c.fn * ny + c.ft * nx;
@@ -92,8 +93,8 @@ void Simulation::kick_drift() {
   for (std::size_t i = 0; i < n; ++i) {
     PackedState& p = P[i];
     const PackedForce fi = F[i];
-    F[i] = PackedForce{};
-    const double ii = 2.0 * p.im / (p.r * p.r);
+    F[i].fx = F[i].fy = F[i].tq = 0;
+    const double ii = fi.ii;
     p.vx += (fi.fx * p.im + gx) * dt;
     p.vy += (fi.fy * p.im + gy) * dt;
     p.om += fi.tq * ii * dt;

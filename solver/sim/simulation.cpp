@@ -64,8 +64,11 @@ void Simulation::initialise() {
 void Simulation::pack_state() {
   const std::size_t n = discs.size();
   packed_.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
+  force_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
     packed_[i] = {discs.x[i], discs.y[i], discs.vx[i], discs.vy[i], discs.omega[i], discs.radius[i], discs.inv_mass[i], discs.theta[i]};
+    force_[i].ii = 2.0 * discs.inv_mass[i] / (discs.radius[i] * discs.radius[i]);
+  }
   soa_stale_ = false;
 }
 
@@ -118,7 +121,21 @@ void Simulation::rebuild() {
   }
   count_glued_partners();
   pack_state();
+  index_pair_masses();
   disp_bound_ = 0;
+}
+
+// sqrt(m_eff) of every listed pair, m_eff = 1 / (1/m_i + 1/m_j): the dashpots' c = 2 zeta sqrt(k m_eff)
+// without a square root and a division per contact and step.
+void Simulation::index_pair_masses() {
+  const auto& start = nlist_.start();
+  const auto& partner = nlist_.partner();
+  pair_meff_sqrt_.resize(partner.size());
+  for (std::size_t i = 0; i + 1 < start.size(); ++i)
+    for (std::int32_t k = start[i]; k < start[i + 1]; ++k) {
+      const std::size_t j = static_cast<std::size_t>(partner[static_cast<std::size_t>(k)]);
+      pair_meff_sqrt_[static_cast<std::size_t>(k)] = 1.0 / std::sqrt(discs.inv_mass[i] + discs.inv_mass[j]);
+    }
 }
 
 void Simulation::count_glued_partners() {

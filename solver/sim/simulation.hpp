@@ -108,9 +108,12 @@ class Simulation {
   // One 64-byte record of kinematics per disc for the hot loop (a partner costs one cache line) and
   // one 32-byte force accumulator. While stepping these are the truth; `discs` is synced on demand.
   struct alignas(64) PackedState { double x, y, vx, vy, om, r, im, theta; };
-  struct alignas(32) PackedForce { double fx = 0, fy = 0, tq = 0, pad = 0; };
+  // ii = 1/I = 2 / (m r^2) rides in the force record's fourth slot, beside the torque it multiplies
+  // in the kick (no division per disc and step); the kick clears fx, fy, tq only.
+  struct alignas(32) PackedForce { double fx = 0, fy = 0, tq = 0, ii = 0; };
 
   void rebuild();
+  void index_pair_masses();
   void count_glued_partners();  // for the servo's stiffness bound (boundaries/servo.hpp)
   void pack_state();
   void sync_discs();
@@ -138,6 +141,7 @@ class Simulation {
   bool soa_stale_ = false;     // `discs` kinematics older than packed_
 
   NeighbourList nlist_;
+  std::vector<double> pair_meff_sqrt_;  // per listed pair (index_pair_masses)
   std::int64_t step_ = 0;
   double time_ = 0;
   double disp_bound_ = 0;      // bound on disc displacement since the last rebuild, m
