@@ -11,6 +11,7 @@ gravity onto a flat floor, damping 0.1, dt_fraction 0.2, 20000 steps. One part i
   walls     off: the floor only;  on: the floor and a fixed flat lid above the sample
   observers off: one time-series row per 1e6 steps;  on: a row every step
   vtk       off: vtk_interval_steps = 0;  on: a VTK snapshot every 100 steps
+  audit     off: [output] energy_audit = false;  on: the default (dissipation booked per contact)
 Each configuration runs REPEATS times, interleaved (off, on, off, on, ...) so that load changes on a
 busy machine hit both alike. The table gives min, median and spread (max - min) of the cost in ns
 per particle-step, and the on - off difference of the medians next to the larger spread: a difference
@@ -57,17 +58,18 @@ normal = [0.0, 1.0]
 [output]
 interval_steps = {interval}
 vtk_interval_steps = {vtk}
+energy_audit = {audit}
 [checks]
 energy_check_interval_steps = 1000
 """
 LID = '[[wall]]\nname = "lid"\npoint_m = [0.0, 6.5e-3]\nnormal = [0.0, -1.0]\n'
 
 
-def scene(steps, dt, clusters=True, damage=False, lid=False, every_step=False, vtk=False):
+def scene(steps, dt, clusters=True, damage=False, lid=False, every_step=False, vtk=False, audit=True):
     return BASE.format(duration=steps * dt, grains="C4" if clusters else "Single", count=160 if clusters else 640,
                        scale="" if clusters else "size_scale = 0.5", lid=LID if lid else "",
                        damage="[damage]\nW0_J_m3 = 1e30\n" if damage else "",
-                       interval=1 if every_step else 1000000, vtk=100 if vtk else 0)
+                       interval=1 if every_step else 1000000, vtk=100 if vtk else 0, audit="true" if audit else "false")
 
 
 PARTS = {  # part -> (off configuration, on configuration)
@@ -76,6 +78,7 @@ PARTS = {  # part -> (off configuration, on configuration)
     "walls": (dict(), dict(lid=True)),
     "observers": (dict(), dict(every_step=True)),
     "vtk": (dict(), dict(vtk=True)),
+    "audit": (dict(audit=False), dict()),
 }
 
 

@@ -38,7 +38,7 @@ int command_bench(const std::vector<std::string>& args) {
       throw UsageError("bench: unexpected argument '" + a + "'");
     }
   }
-  std::vector<bench::BenchTiming> results;
+  std::vector<bench::BenchTiming> results, audited_results;
   std::vector<double> widths;
   if (!state.empty()) sizes = {0};
   for (int n : sizes) {
@@ -63,12 +63,20 @@ int command_bench(const std::vector<std::string>& args) {
         std::fprintf(stderr, "bench: settled state written to %s\n", path.c_str());
       }
     }
+    // The same steps from the same state twice: the kernel alone (no energy audit, as LAMMPS's
+    // gran/hooke/history runs) and with the audit's dissipation bookkeeping (every scene's default).
+    Simulation audited = sim;
+    sim.settings.energy_audit = false;
+    audited.settings.energy_audit = true;
     const bench::BenchTiming t = bench::time_steps(sim, steps);
-    std::printf("N = %6d  width = %5.2f mm  steps = %ld  cpu = %.3f s  particle-steps/s = %.2f M  contacts/disc = %.2f  rebuilds = %ld\n",
-                t.discs, sim.settings.periodic_width * 1e3, t.steps, t.cpu_s, t.particle_steps_per_s / 1e6, t.contacts_per_disc,
-                t.rebuilds);
+    const bench::BenchTiming ta = bench::time_steps(audited, steps);
+    std::printf("N = %6d  width = %5.2f mm  steps = %ld  cpu = %.3f s  particle-steps/s = %.2f M (with energy audit %.2f M)  "
+                "contacts/disc = %.2f  listed pairs/disc = %.2f  rebuilds = %ld\n",
+                t.discs, sim.settings.periodic_width * 1e3, t.steps, t.cpu_s, t.particle_steps_per_s / 1e6,
+                ta.particle_steps_per_s / 1e6, t.contacts_per_disc, t.listed_pairs_per_disc, t.rebuilds);
     std::fflush(stdout);
     results.push_back(t);
+    audited_results.push_back(ta);
     widths.push_back(sim.settings.periodic_width);
   }
   Json j;
@@ -77,7 +85,8 @@ int command_bench(const std::vector<std::string>& args) {
     const auto& t = results[k];
     j.begin_object().field("discs", t.discs).field("width_m", widths[k]).field("steps", t.steps).field("cpu_s", t.cpu_s);
     j.field("particle_steps_per_s", t.particle_steps_per_s).field("contacts_per_disc", t.contacts_per_disc);
-    j.field("neighbour_rebuilds", t.rebuilds).end_object();
+    j.field("particle_steps_per_s_with_energy_audit", audited_results[k].particle_steps_per_s).field("cpu_s_with_energy_audit", audited_results[k].cpu_s);
+    j.field("neighbour_rebuilds", t.rebuilds).field("listed_pairs_per_disc", t.listed_pairs_per_disc).end_object();
   }
   j.end_array().end_object();
   std::fputs(j.str().c_str(), stdout);

@@ -169,6 +169,7 @@ BenchTiming time_steps(Simulation& sim, long steps) {
   }
   t.contacts_per_disc = (2.0 * static_cast<double>(c - wall_contacts) + static_cast<double>(wall_contacts)) / t.discs;
   t.rebuilds = static_cast<long>(sim.rebuilds()) - r0;
+  t.listed_pairs_per_disc = static_cast<double>(sim.neighbours().pair_count()) / t.discs;
   return t;
 }
 

@@ -37,6 +37,7 @@ struct BenchTiming {
   double particle_steps_per_s = 0;
   double contacts_per_disc = 0;   // (2 disc-disc contacts + wall contacts) / N, at the end
   long rebuilds = 0;
+  double listed_pairs_per_disc = 0;  // pairs in the half neighbour list (within r_i + r_j + skin) / N, at the end
 };
 
 BenchTiming time_steps(Simulation& sim, long steps);

@@ -57,6 +57,7 @@ struct Scene {
   std::vector<double> state_times;  // s
   long vtk_interval = 0;       // steps; 0: no VTK
   int layers = 0;              // layer profiles (observe/layer_profile.hpp); 0: none
+  bool energy_audit = true;    // dissipation totals and the energy residual (observe/energy_ledger.hpp)
   long checkpoint_interval = 0;  // steps between checkpoints (a multiple of output_interval); 0: default
   // [stop]
   RestCriterion rest;

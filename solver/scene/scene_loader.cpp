@@ -265,6 +265,7 @@ void read_output(TomlTable& t, Scene& s) {
   s.state_times = t.numbers("state_times_s", Range::non_negative());
   s.vtk_interval = t.integer("vtk_interval_steps", 0, 0, 1000000000);
   s.layers = static_cast<int>(t.integer("layers", 0, 0, 10000));
+  s.energy_audit = t.boolean("energy_audit", true);
   s.checkpoint_interval = t.integer("checkpoint_interval_steps", 0, 1, 1000000000000L);
   t.finish();
 }

@@ -15,6 +15,7 @@ Simulation build_simulation(const Scene& s) {
   sim.settings.disc_law = s.disc_law;
   sim.settings.skin = s.skin;
   sim.settings.sort_discs = s.sort_discs;
+  sim.settings.energy_audit = s.energy_audit;
   sim.settings.max_overlap_fraction = s.max_overlap_fraction;
   sim.settings.thickness = s.thickness;
   sim.settings.max_energy_growth = s.max_energy_growth;

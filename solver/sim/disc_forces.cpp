@@ -6,7 +6,7 @@
 
 namespace dem2d {
 
-template <bool Periodic>
+template <bool Periodic, bool Audit>
 void Simulation::disc_forces() {
   const std::size_t n = discs.size();
   PackedState* P = packed_.data();
@@ -68,8 +68,10 @@ void Simulation::disc_forces() {
         sw[j] += c.friction_work;
         sliding += c.friction_work;
       }
-      friction += c.friction_dissipation;
-      viscous += c.viscous_work;
+      if (Audit) {
+        friction += c.friction_dissipation;
+        viscous += c.viscous_work;
+      }
     }
     sw[i] += swi;
     F[i].fx += fxi;
@@ -115,8 +117,10 @@ void Simulation::kick_drift() {
   gravity_power_ = gp;
 }
 
-template void Simulation::disc_forces<true>();
-template void Simulation::disc_forces<false>();
+template void Simulation::disc_forces<true, true>();
+template void Simulation::disc_forces<true, false>();
+template void Simulation::disc_forces<false, true>();
+template void Simulation::disc_forces<false, false>();
 template void Simulation::kick_drift<true, true>();
 template void Simulation::kick_drift<true, false>();
 template void Simulation::kick_drift<false, true>();

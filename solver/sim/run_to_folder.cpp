@@ -43,8 +43,11 @@ void prepare_output_folder(const std::string& dir) {
 namespace {
 
 std::string timeseries_header(const Simulation& sim, bool rest) {
-  std::string h = "step,time_s,kinetic_J,elastic_J,friction_dissipated_J,viscous_dissipated_J,external_work_J,"
-                  "energy_residual_rel,contacts,sliding_work_J,disc_sliding_work_sum_J";
+  // without the energy audit ([output] energy_audit = false) the dissipation totals and the residual
+  // are not measured, and their columns are left out
+  std::string h = sim.settings.energy_audit ? "step,time_s,kinetic_J,elastic_J,friction_dissipated_J,viscous_dissipated_J,external_work_J,"
+                                              "energy_residual_rel,contacts,sliding_work_J,disc_sliding_work_sum_J"
+                                            : "step,time_s,kinetic_J,elastic_J,external_work_J,contacts,sliding_work_J,disc_sliding_work_sum_J";
   if (sim.settings.periodic_width > 0) h += ",sliding_work_per_area_J_m2";
   if (!sim.clusters.clusters.empty())
     h += ",clusters,free_discs,breakage_factor_paper_d50,breakage_factor_mass_median,breaks";
@@ -64,9 +67,13 @@ std::string timeseries_row(Simulation& sim, const InitialSizes& initial, const R
   double sw = 0;
   for (double w : sim.discs.sliding_work) sw += w;
   char b[512];
-  std::snprintf(b, sizeof b, "%lld,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.6e,%zu,%.12g,%.12g", static_cast<long long>(sim.step_count()),
-                sim.time(), e.kinetic, e.elastic, e.friction, e.viscous, e.external, e.relative_residual(), sim.contact_count(),
-                e.sliding_work, sw);
+  if (sim.settings.energy_audit)
+    std::snprintf(b, sizeof b, "%lld,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.6e,%zu,%.12g,%.12g", static_cast<long long>(sim.step_count()),
+                  sim.time(), e.kinetic, e.elastic, e.friction, e.viscous, e.external, e.relative_residual(), sim.contact_count(),
+                  e.sliding_work, sw);
+  else
+    std::snprintf(b, sizeof b, "%lld,%.12g,%.12g,%.12g,%.12g,%zu,%.12g,%.12g", static_cast<long long>(sim.step_count()), sim.time(),
+                  e.kinetic, e.elastic, e.external, sim.contact_count(), e.sliding_work, sw);
   std::string row = b;
   if (sim.settings.periodic_width > 0) {
     // DESIGN.md sec. 2: the sliding work (Eq. 2, once per contact) over the domain width x thickness
@@ -160,8 +167,9 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
     initial.paper_d50 = clusters::paper_d50(grains);
     initial.median = clusters::mass_median_size(grains);
   }
-  std::string series = "# dem2d time series: " + s.file + "\n# units: time s, energies J, forces N, displacements m; "
-                       "energy_residual_rel = (kinetic + elastic + dissipated - initial - external) / (|initial| + |external|)\n" +
+  std::string series = "# dem2d time series: " + s.file + "\n# units: time s, energies J, forces N, displacements m" +
+                       (s.energy_audit ? "; energy_residual_rel = (kinetic + elastic + dissipated - initial - external) / (|initial| + |external|)\n"
+                                       : "; no energy audit ([output] energy_audit = false)\n") +
                        timeseries_header(sim, s.rest.enabled);
   RestMeasure rest_now;
   auto add_row = [&]() {
@@ -314,10 +322,12 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
     j.end_object();
   }
   j.begin_object("energy_J");
+  j.field("audit", fin.settings.energy_audit);
   j.field("initial", fin.ledger.initial).field("kinetic", fin.ledger.kinetic).field("elastic", fin.ledger.elastic);
-  j.field("friction_dissipated", fin.ledger.friction).field("viscous_dissipated", fin.ledger.viscous);
+  if (fin.settings.energy_audit) j.field("friction_dissipated", fin.ledger.friction).field("viscous_dissipated", fin.ledger.viscous);
   j.field("sliding_work", fin.ledger.sliding_work);
-  j.field("external_work", fin.ledger.external).field("residual_relative", fin.ledger.relative_residual());
+  j.field("external_work", fin.ledger.external);
+  if (fin.settings.energy_audit) j.field("residual_relative", fin.ledger.relative_residual());
   j.end_object();
   j.begin_array("walls");
   for (const Wall& w : fin.walls) {

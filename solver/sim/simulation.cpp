@@ -164,7 +164,8 @@ void Simulation::compute_forces() {
   bad_bond_ = false;
   if (!walls.empty()) wall_forces();
   if (bonds.size()) bond_forces();
-  settings.periodic_width > 0 ? disc_forces<true>() : disc_forces<false>();
+  if (settings.periodic_width > 0) settings.energy_audit ? disc_forces<true, true>() : disc_forces<true, false>();
+  else settings.energy_audit ? disc_forces<false, true>() : disc_forces<false, false>();
   if (!walls.empty()) add_glued_forces_and_wall_work();
   if (bad_i_ >= 0) {
     std::ostringstream m;

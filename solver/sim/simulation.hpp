@@ -39,6 +39,11 @@ struct SimulationSettings {
   // blow-up: (|kinetic| + elastic) above this factor times |initial| + |external work|
   double max_energy_growth = 100.0;
   int energy_check_interval = 1000;   // steps between energy checks (0: never)
+  // Book the disc-disc contacts' frictional and viscous dissipation for the energy audit. Off, the
+  // pair loop skips that bookkeeping (about 10 % of the benchmark's step); trajectories, sliding work
+  // (Eq. 2) and the blow-up checks are unchanged, but the audit's dissipation totals are incomplete
+  // and are not written.
+  bool energy_audit = true;
 };
 
 struct BlowUp {
@@ -118,7 +123,7 @@ class Simulation {
   void pack_state();
   void sync_discs();
   void compute_forces();
-  template <bool Periodic> void disc_forces();
+  template <bool Periodic, bool Audit> void disc_forces();
   template <bool Periodic, bool Gravity> void kick_drift();
   void wall_forces();
   void add_glued_forces_and_wall_work();
