@@ -125,9 +125,13 @@ void Simulation::rebuild() {
   disp_bound_ = 0;
 }
 
-// sqrt(m_eff) of every listed pair, m_eff = 1 / (1/m_i + 1/m_j): the dashpots' c = 2 zeta sqrt(k m_eff)
-// without a square root and a division per contact and step.
+// sqrt(m_eff) of every listed pair and every bond, m_eff = 1 / (1/m_i + 1/m_j): the dashpots'
+// c = 2 zeta sqrt(k m_eff) without a square root and a division per contact and step. Called after
+// every rebuild (bonds change only with a rebuild: damage sets topology_changed_) and restore.
 void Simulation::index_pair_masses() {
+  bond_meff_sqrt_.resize(bonds.size());
+  for (std::size_t k = 0; k < bonds.size(); ++k)
+    bond_meff_sqrt_[k] = 1.0 / std::sqrt(discs.inv_mass[static_cast<std::size_t>(bonds.i[k])] + discs.inv_mass[static_cast<std::size_t>(bonds.j[k])]);
   const auto& start = nlist_.start();
   const auto& partner = nlist_.partner();
   pair_meff_sqrt_.resize(partner.size());
