@@ -19,6 +19,10 @@ void Simulation::bond_forces() {
   double* xi = bonds.xi.data();
   double* fn_out = bonds.fn.data();
   double* ft_out = bonds.ft.data();
+  bond_fx_.resize(nb);
+  bond_fy_.resize(nb);
+  double* fx_out = bond_fx_.data();  // the force on j (on i the opposite), N
+  double* fy_out = bond_fy_.data();
   const PackedState* P = packed_.data();
   PackedForce* F = force_.data();
   double viscous = 0;
@@ -52,15 +56,22 @@ void Simulation::bond_forces() {
     viscous += (cn * delta_dot * delta_dot + ct * vt * vt) * dt;
     fn_out[k] = fn;
     ft_out[k] = ft;
-    const double Fx = fn * nx - ft * ny, Fy = fn * ny + ft * nx;
+    fx_out[k] = fn * nx - ft * ny;
+    fy_out[k] = fn * ny + ft * nx;
+  }
+  ledger.viscous += viscous;
+  // Scattered in a second loop: the bonds of one cluster share discs, and adding each bond's force
+  // to its discs right away would chain every bond's whole computation through memory to the next.
+  for (std::size_t k = 0; k < nb; ++k) {
+    const std::size_t i = static_cast<std::size_t>(bi[k]), j = static_cast<std::size_t>(bj[k]);
+    const double Fx = fx_out[k], Fy = fy_out[k], ft = ft_out[k];
     F[i].fx -= Fx;
     F[i].fy -= Fy;
     F[j].fx += Fx;
     F[j].fy += Fy;
-    F[i].tq -= pi.r * ft;
-    F[j].tq -= pj.r * ft;
+    F[i].tq -= P[i].r * ft;
+    F[j].tq -= P[j].r * ft;
   }
-  ledger.viscous += viscous;
 }
 
 }  // namespace dem2d
