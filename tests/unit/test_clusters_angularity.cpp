@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE clusters_angularity
 #include <boost/test/unit_test.hpp>
 
+#include "csv_refusal.hpp"
 #include "clusters/angularity.hpp"
 #include "clusters/catalogue.hpp"
 #include "clusters/convex_hull.hpp"
@@ -160,14 +161,7 @@ BOOST_AUTO_TEST_CASE(reference_file_loads_and_bad_rows_are_refused) {
   const std::vector<AngularityRow> rows = load_angularity_lees(default_angularity_lees_path());
   BOOST_TEST(rows.size() == 3u);
   for (const AngularityRow& r : rows) BOOST_TEST(find_cluster_type(r.type) != nullptr);
-  const std::string path = "/tmp/dem2d_bad_angularity.csv";
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  std::fputs("# c\ntype,lees_angularity\nC3,513\nC4,-1\n", f);
-  std::fclose(f);
-  try {
-    load_angularity_lees(path);
-    BOOST_FAIL("negative angularity accepted");
-  } catch (const std::runtime_error& e) {
-    BOOST_TEST(std::string(e.what()).find(path + ":4:") != std::string::npos);
-  }
+  // a negative angularity is refused
+  dem2d::test::check_refusal_names_line("/tmp/dem2d_bad_angularity.csv", "# c\ntype,lees_angularity\nC3,513\nC4,-1\n", 4,
+                                 [](const std::string& p) { load_angularity_lees(p); });
 }

@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE clusters_catalogue
 #include <boost/test/unit_test.hpp>
 
+#include "csv_refusal.hpp"
 #include "clusters/caliper.hpp"
 #include "clusters/catalogue.hpp"
 #include "clusters/reference_tables.hpp"
@@ -162,17 +163,8 @@ BOOST_AUTO_TEST_CASE(diameters_agree_with_table2_csv) {
 }
 
 BOOST_AUTO_TEST_CASE(table2_loader_names_file_and_line) {
-  const std::string path = "/tmp/dem2d_bad_table2.csv";
-  {
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    std::fputs("# comment\ntype,disc_diameter_m\nC3,0.173e-3\nC4,abc\n", f);
-    std::fclose(f);
-  }
-  try {
-    load_table2(path);
-    BOOST_FAIL("bad diameter accepted");
-  } catch (const std::runtime_error& e) {
-    BOOST_TEST(std::string(e.what()).find(path + ":4:") != std::string::npos);
-  }
+  // a diameter that is not a number is refused
+  dem2d::test::check_refusal_names_line("/tmp/dem2d_bad_table2.csv", "# comment\ntype,disc_diameter_m\nC3,0.173e-3\nC4,abc\n", 4,
+                                 [](const std::string& p) { load_table2(p); });
   BOOST_CHECK_THROW(load_table2("/nonexistent/table2.csv"), std::runtime_error);
 }

@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE clusters_table1
 #include <boost/test/unit_test.hpp>
 
+#include "csv_refusal.hpp"
 #include "clusters/catalogue.hpp"
 #include "clusters/catalogue_report.hpp"
 #include "clusters/declustering.hpp"
@@ -178,16 +179,9 @@ BOOST_AUTO_TEST_CASE(table_mode_refuses_what_the_table_does_not_cover) {
 }
 
 BOOST_AUTO_TEST_CASE(table1_loader_reports_file_and_line) {
-  const std::string path = "/tmp/dem2d_bad_table1.csv";
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  std::fputs("# c\ntype,breaking_disc,singles,C3\nC3,1,3,0\nC4,1,x,1\n", f);
-  std::fclose(f);
-  try {
-    load_table1(path);
-    BOOST_FAIL("bad count accepted");
-  } catch (const std::runtime_error& e) {
-    BOOST_TEST(std::string(e.what()).find(path + ":4:") != std::string::npos);
-  }
+  // a count that is not a number is refused
+  dem2d::test::check_refusal_names_line("/tmp/dem2d_bad_table1.csv", "# c\ntype,breaking_disc,singles,C3\nC3,1,3,0\nC4,1,x,1\n", 4,
+                                 [](const std::string& p) { load_table1(p); });
 }
 
 BOOST_AUTO_TEST_CASE(report_lists_every_event_in_both_modes) {
