@@ -28,7 +28,8 @@ build: deps
 	@cmake --build $(BUILD) -j $(JOBS)
 
 # the analytic and cluster cases (dem2d-validate), then the quick shear campaign through the workflow
-# and its checks (validation/shear/shear_report.py); exits non-zero when a check failed
+# and its checks (validation/shear/shear_report.py); exits non-zero when any check's verdict is "fail"
+# (scripts/report_verdict.py reads the assembled results.json)
 report: build
 	@mkdir -p reports/latest
 	@$(BUILD)/bin/dem2d-validate --out reports/latest $(foreach c,$(CASES),--case $(c)); status=$$?; \
@@ -38,7 +39,8 @@ report: build
 	    python3 validation/shear/shear_report.py --runs runs/quick --profile quick --report reports/latest --dem2d $(BUILD)/bin/dem2d \
 	      --w0-runs runs/w0-sweep || status=1; \
 	  fi; \
-	  python3 reports/make_report.py reports/latest && exit $$status
+	  python3 reports/make_report.py reports/latest || status=1; \
+	  python3 scripts/report_verdict.py reports/latest || status=1; exit $$status
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

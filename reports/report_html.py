@@ -14,6 +14,9 @@ body { font-family: system-ui, -apple-system, "Segoe UI", "DejaVu Sans", sans-se
 h1 { margin-bottom: 0.2em; }
 h2 { border-bottom: 2px solid #ccc; padding-bottom: 0.2em; margin-top: 2em; }
 .meta { color: #555; margin: 0; }
+.banner { font-size: 1.3em; font-weight: 700; padding: 0.4em 0.8em; margin: 0.5em 0; }
+.banner.pass { background: #c8ecc9; color: #0b5d1e; }
+.banner.fail { background: #f7c6c5; color: #8b0000; }
 .summary { font-size: 1.15em; font-weight: 600; margin: 1em 0; }
 nav { background: #f6f6f6; border: 1px solid #ddd; padding: 0.5em 1.5em; }
 nav ul { margin: 0.3em 0; padding-left: 1.2em; }
@@ -82,7 +85,12 @@ def render(view):
 
 
 def header(view):
+    # the first line a reader sees is the verdict of the whole report
+    failing = view["counts"]["fail"]
+    verdict = (f"FAIL: {plural(failing, 'check')} of {len(view['checks'])} failed" if failing
+               else f"PASS: no check failed ({len(view['checks'])} checks)")
     return "\n".join([
+        f'<p class="banner {"fail" if failing else "pass"}">{esc(verdict)}</p>',
         f"<h1>{esc(view['title'])}</h1>",
         f'<p class="meta">Generated {esc(view["generated_utc"])} &middot; '
         f'solver {esc(view["solver"])} &middot; profile <b>{esc(view["profile"])}</b></p>',

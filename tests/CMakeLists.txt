@@ -58,6 +58,10 @@ foreach(scene ${DEM2D_GOLDEN_SCENES})
   set_tests_properties(golden.${name} PROPERTIES LABELS "golden" TIMEOUT 300)
 endforeach()
 
+# The committed per-grain-type golden scenes are what tests/golden/make_grain_scenes.py writes.
+add_test(NAME golden.grain_scenes_current COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/golden/make_grain_scenes.py --check)
+set_tests_properties(golden.grain_scenes_current PROPERTIES LABELS "golden;fast" TIMEOUT 60)
+
 # The committed shear-test scenes are what validation/shear/make_scenes.py writes (edit the script).
 add_test(NAME scenes.shear_up_to_date COMMAND python3 ${PROJECT_SOURCE_DIR}/validation/shear/make_scenes.py --check)
 set_tests_properties(scenes.shear_up_to_date PROPERTIES LABELS "fast" TIMEOUT 60)

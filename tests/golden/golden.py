@@ -12,6 +12,7 @@ are not compared. Exit 0 pass, 1 fail (the first differing rows are printed). St
 import argparse
 import csv
 import fnmatch
+import re
 import shutil
 import subprocess
 import sys
@@ -41,9 +42,24 @@ def table(path):
     return rows[0], rows[1:]
 
 
+def prerequisites(scene):
+    """Scenes whose outputs this scene reads: its paths name `../out/<scene>/` (a shear run that starts from
+    the golden preparation of its grain type)."""
+    text = (GOLDEN / "scenes" / f"{scene}.toml").read_text()
+    return sorted(set(re.findall(r'"\.\./out/([A-Za-z0-9_]+)/', text)))
+
+
 def run(dem2d, scene, out):
-    r = subprocess.run([dem2d, "run", str(GOLDEN / "scenes" / f"{scene}.toml"), "--out", str(out), "--quiet"],
-                       capture_output=True, text=True)
+    """Runs a copy of the scene in <tmp>/scenes/, its outputs in <tmp>/out/<scene> (= out), after the scenes
+    it reads from (their outputs in <tmp>/out/ too)."""
+    tmp = out.parent.parent
+    (tmp / "scenes").mkdir(parents=True, exist_ok=True)
+    for dep in prerequisites(scene):
+        if not (tmp / "out" / dep / "summary.json").exists():
+            run(dem2d, dep, tmp / "out" / dep)
+    copy = tmp / "scenes" / f"{scene}.toml"
+    shutil.copyfile(GOLDEN / "scenes" / f"{scene}.toml", copy)
+    r = subprocess.run([dem2d, "run", str(copy), "--out", str(out), "--quiet"], capture_output=True, text=True)
     if r.returncode != 0:
         raise SystemExit(f"golden: {scene} exited {r.returncode}: {r.stderr.strip()}")
 
@@ -72,7 +88,7 @@ def compare(rules, file, now_path, gold_path, show=5):
 def check(dem2d, scene):
     rules = tolerances()
     with tempfile.TemporaryDirectory() as tmp:
-        out = Path(tmp) / scene
+        out = Path(tmp) / "out" / scene
         run(dem2d, scene, out)
         diffs = []
         for f in FILES:
@@ -95,10 +111,11 @@ def bless(dem2d, scenes):
     rules = tolerances()
     for scene in scenes:
         with tempfile.TemporaryDirectory() as tmp:
-            out = Path(tmp) / scene
+            out = Path(tmp) / "out" / scene
             run(dem2d, scene, out)
             target = GOLDEN / scene
             changed = []
+            target.mkdir(parents=True, exist_ok=True)
             for f in FILES:
                 if not (out / f).exists():
                     continue
@@ -106,12 +123,10 @@ def bless(dem2d, scenes):
                     changed.append(f"{f}: new")
                 else:
                     d = compare(rules, f, out / f, target / f, show=1)
-                    if d:
-                        changed.append(d[0])
-            target.mkdir(parents=True, exist_ok=True)
-            for f in FILES:
-                if (out / f).exists():
-                    shutil.copyfile(out / f, target / f)
+                    if not d:
+                        continue  # within tolerance: the blessed file stays as it is
+                    changed.append(d[0])
+                shutil.copyfile(out / f, target / f)
             print(f"bless {scene}: " + ("unchanged" if not changed else "; ".join(changed)))
     return 0
 

@@ -55,6 +55,12 @@ class ExampleReportTest(unittest.TestCase):
     def html(self):
         return (self.dir / "index.html").read_text(encoding="utf-8")
 
+    def test_first_line_of_the_page_is_the_verdict(self):
+        body = self.html().split("<body>", 1)[1].lstrip()
+        failing = sum(c["verdict"] == "fail" for c in self.results["checks"])
+        self.assertTrue(body.startswith('<p class="banner fail">FAIL: '), body[:120])
+        self.assertIn(f"FAIL: {failing} check" if failing == 1 else f"FAIL: {failing} checks", body.splitlines()[0])
+
     def test_index_html_contains_every_check_id(self):
         html = self.html()
         for check in self.results["checks"]:
