@@ -3,7 +3,8 @@
 #   install_deps.sh             build, tests, report, campaigns (snakemake)
 #   install_deps.sh --cluster   also slurm-wlm and munge, for make test-cluster
 set -euo pipefail
-pkgs=(build-essential cmake git libeigen3-dev libgsl-dev libboost-test-dev libtoml11-dev gnuplot-nox fonts-dejavu-core valgrind clang libclang-rt-14-dev snakemake)
+pkgs=(build-essential cmake git libeigen3-dev libgsl-dev libboost-test-dev libtoml11-dev gnuplot-nox fonts-dejavu-core valgrind clang libclang-rt-14-dev snakemake
+      python3-numpy python3-jsonschema python3-vtk9)
 [ "${1:-}" = --cluster ] && pkgs+=(slurm-wlm munge)
 missing=()
 for p in "${pkgs[@]}"; do

@@ -61,3 +61,11 @@ endforeach()
 # The committed shear-test scenes are what validation/shear/make_scenes.py writes (edit the script).
 add_test(NAME scenes.shear_up_to_date COMMAND python3 ${PROJECT_SOURCE_DIR}/validation/shear/make_scenes.py --check)
 set_tests_properties(scenes.shear_up_to_date PROPERTIES LABELS "fast" TIMEOUT 60)
+
+# The Python reader of run folders (python/dem2d; Debian's python3-numpy, hence /usr/bin/python3),
+# against a real short run.
+add_test(NAME python.reader
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/python/tests -p "test_reader*.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python.reader PROPERTIES LABELS "python;fast" TIMEOUT 300
+                     ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>")

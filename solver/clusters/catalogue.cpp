@@ -15,7 +15,7 @@ Eigen::Vector2d at_degrees(double degrees) {
   return {std::cos(a), std::sin(a)};
 }
 
-// Centres listed in local-number order (DESIGN.md table, units of d).
+// Centres listed in local-number order (docs/design.md section 3.1, units of d).
 ClusterType make_type(std::string name, double diameter_mm, std::vector<Eigen::Vector2d> centres) {
   ClusterType t;
   t.name = std::move(name);
@@ -30,7 +30,7 @@ std::vector<ClusterType> build_catalogue() {
   types.push_back(make_type("C3", 0.173, {{0, 0}, {1, 0}, {0.5, h}}));
   types.push_back(make_type("C4", 0.150, {{0, 0}, {0.5, h}, {1, 0}, {1.5, h}}));
   types.push_back(make_type("C5A", 0.134, {{0.5, h}, {1.5, h}, {0, 0}, {1, 0}, {2, 0}}));
-  // C5B is absent from Table 2; DESIGN.md gives it the C5A diameter.
+  // C5B is absent from Table 2; docs/design.md section 3.1 gives it the C5A diameter.
   types.push_back(make_type("C5B", 0.134, {{0.5, h}, {-0.5, h}, {0, 0}, {-0.5, -h}, {0.5, -h}}));
   types.push_back(
       make_type("C6A", 0.122, {{1, 2 * h}, {0.5, h}, {1.5, h}, {0, 0}, {1, 0}, {2, 0}}));

@@ -1,6 +1,6 @@
 #pragma once
 // The cluster catalogue: disc diameters of Table 2 of Jensen et al. (2001) and the geometry and
-// local numbering of DESIGN.md section 2 "Derived facts" (the paper's Figure 2 is not in the text).
+// local numbering of docs/design.md section 3.1 (the paper's Figure 2 is not in the text).
 #include <Eigen/Dense>
 #include <string>
 #include <utility>
@@ -11,7 +11,7 @@ namespace dem2d::clusters {
 // One cluster shape. Discs are equal; centres are in units of the disc diameter d.
 struct ClusterType {
   std::string name;
-  double disc_diameter_m = 0.0;            // Table 2 (C5B: the C5A diameter, DESIGN.md)
+  double disc_diameter_m = 0.0;            // Table 2 (C5B: the C5A diameter, docs/design.md section 3.1)
   std::vector<Eigen::Vector2d> centres_d;  // index = local number - 1
   std::vector<std::pair<int, int>> bonds;  // touching pairs (i < j), 0-based local indices
 };
@@ -41,7 +41,7 @@ Eigen::Vector2d centroid_d(const ClusterType& type);
 std::vector<Eigen::Vector2d> place(const ClusterType& type, double size_scale,
                                    const Eigen::Vector2d& centre_m, double angle_rad);
 
-// Mass of the whole cluster: n rho pi (d/2)^2 t (DESIGN.md section 2).
+// Mass of the whole cluster: n rho pi (d/2)^2 t (docs/design.md section 3.2).
 double cluster_mass_kg(const ClusterType& type, double size_scale, double density_kg_m3,
                        double thickness_m);
 

@@ -129,8 +129,8 @@ std::string json_quote(const std::string& s) {
 std::string catalogue_text(const DeclusteringTable& table, double density_kg_m3,
                            double thickness_m) {
   std::ostringstream out;
-  out << "Cluster catalogue (disc diameters: paper Table 2; geometry and numbering: DESIGN.md "
-         "section 2)\n"
+  out << "Cluster catalogue (disc diameters: paper Table 2; geometry and numbering: "
+         "docs/design.md section 3.1)\n"
       << "mass for density " << density_kg_m3 << " kg/m^3 and thickness " << thickness_m * 1e3
       << " mm, size scale 1; Lees A: Lees' degree of angularity, one view, corner tips on the "
          "rounded outline (solver/clusters/angularity.hpp)\n\n";

@@ -7,7 +7,7 @@
 
 namespace dem2d::clusters {
 
-inline constexpr double default_report_density_kg_m3 = 2650.0;  // quartz, DESIGN.md section 2
+inline constexpr double default_report_density_kg_m3 = 2650.0;  // quartz, docs/design.md section 5 item 4
 inline constexpr double default_report_thickness_m = 1e-3;      // paper: 1 mm
 
 // Table 1 read from default_table1_path(); grains at size scale 1 (the diameters of Table 2).

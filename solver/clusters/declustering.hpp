@@ -1,6 +1,6 @@
 #pragma once
-// What remains of a cluster when some of its discs break off (paper Section II, Table 1; DESIGN.md
-// section 2 "Derived facts").
+// What remains of a cluster when some of its discs break off (paper Section II, Table 1; docs/design.md
+// sections 2.5 and 3).
 //
 // Two modes:
 //  - table (paper-faithful): Table 1, read from reference_data/table1_declustering.csv, says how

@@ -1,5 +1,5 @@
 #pragma once
-// The rigidity rule of DESIGN.md section 2: which sub-assemblies of bonded discs stay clusters.
+// The rigidity rule of docs/design.md sections 2.5 and 3.4: which sub-assemblies of bonded discs stay clusters.
 //
 // Each disc has 3 DOF (ux, uy, theta); each bond (i, j) has 2 rows in the compatibility matrix:
 //   normal:      (u_j - u_i) . n

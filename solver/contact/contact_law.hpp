@@ -1,5 +1,5 @@
 #pragma once
-// The extra-cluster contact law (paper section I.A; DESIGN.md section 2).
+// The extra-cluster contact law (paper section I.A; docs/design.md section 2.2).
 //
 // Normal: linear spring + dashpot with NO TENSION:
 //   fn = max(0, kn * delta + cn * delta_dot)          (compression positive)

@@ -1,7 +1,7 @@
 #pragma once
 // Disc state, structure-of-arrays (flat arrays; the hot loops stream over them).
 // A disc of radius r and out-of-plane thickness t has V = pi r^2 t, m = rho V, I = m r^2 / 2
-// (DESIGN.md section 2). Velocities are stored at half steps (central difference, sim/simulation.hpp);
+// (docs/design.md section 2.1). Velocities are stored at half steps (central difference, sim/simulation.hpp);
 // the forces live with the simulation (packed per disc for the hot loop).
 #include <cstdint>
 #include <vector>

@@ -21,7 +21,7 @@ struct DamageSettings {
   bool enabled() const { return sliding_work || overstress; }
 };
 
-// One disc breaking off a cluster, with what made it break (DESIGN.md sec. 5: know which bond failed and why).
+// One disc breaking off a cluster, with what made it break (docs/design.md sections 2.4 and 7: know which bond failed and why).
 struct BreakEvent {
   long long step = 0;
   double time = 0;

@@ -1,5 +1,5 @@
 #pragma once
-// Energy audit (DESIGN.md section 5: friction and damping dissipation kept separately).
+// Energy audit (docs/design.md sections 2.8 and 7: friction and damping dissipation kept separately).
 //   kinetic + elastic + friction + viscous + bond breakage = initial + external work   (up to O(dt))
 // kinetic uses whole-step velocities v_n = v_{n-1/2} + a_n dt / 2; elastic sums kn delta^2/2 +
 // kt xi^2/2 over contacts and bonds; external work counts prescribed wall motion (trapezoidal in the

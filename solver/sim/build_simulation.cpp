@@ -58,7 +58,7 @@ Simulation build_simulation(const Scene& s) {
       double dx = c.x - a.x;
       if (s.periodic_width > 0) dx -= s.periodic_width * std::round(dx / s.periodic_width);
       // a bond from a clusters file keeps its rest length and tangential spring; a new one is made
-      // at zero force (DESIGN.md sec. 2)
+      // at zero force (docs/design.md section 2.3)
       const bool stored = k < s.bond_rest_length.size();
       sim.bonds.add(b[0], b[1], stored ? s.bond_rest_length[k] : std::hypot(dx, c.y - a.y), sim.discs.cluster[static_cast<std::size_t>(b[0])]);
       if (stored) sim.bonds.xi.back() = s.bond_xi[k];

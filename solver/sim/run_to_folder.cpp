@@ -76,7 +76,7 @@ std::string timeseries_row(Simulation& sim, const InitialSizes& initial, const R
                   e.kinetic, e.elastic, e.external, sim.contact_count(), e.sliding_work, sw);
   std::string row = b;
   if (sim.settings.periodic_width > 0) {
-    // DESIGN.md sec. 2: the sliding work (Eq. 2, once per contact) over the domain width x thickness
+    // docs/design.md section 2.7: the sliding work (Eq. 2, once per contact) over the domain width x thickness
     std::snprintf(b, sizeof b, ",%.12g", e.sliding_work / (sim.settings.periodic_width * sim.settings.thickness));
     row += b;
   }

@@ -2,7 +2,7 @@
 // A simulation assembled from only the parts a scene names: discs always; walls, bonds, gravity and
 // the periodic seam only when present.
 //
-// Time integration: explicit central difference (DESIGN.md sec. 2; leapfrog form)
+// Time integration: explicit central difference (docs/design.md section 2.1; leapfrog form)
 //   v_{n+1/2} = v_{n-1/2} + (F_n / m + g) dt,   x_{n+1} = x_n + v_{n+1/2} dt   (theta, omega alike)
 // with F_n computed from x_n and, for the dashpots, v_{n-1/2}.
 //

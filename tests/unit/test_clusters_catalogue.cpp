@@ -53,7 +53,7 @@ BOOST_AUTO_TEST_CASE(eight_types_in_order_and_lookup) {
 }
 
 BOOST_AUTO_TEST_CASE(bonds_are_the_touching_pairs) {
-  // Expected bond counts of the triangular-lattice shapes (DESIGN.md table).
+  // Expected bond counts of the triangular-lattice shapes (docs/design.md section 3.1).
   const std::map<std::string, std::size_t> bond_count{{"C3", 3},  {"C4", 5},  {"C5A", 7},
                                                       {"C5B", 6}, {"C6A", 9}, {"C6B", 9},
                                                       {"C6C", 9}, {"C7A", 12}};

@@ -105,7 +105,7 @@ BOOST_AUTO_TEST_CASE(damping_ratio_0_and_1) {
 }
 
 // A disc of radius r thrown at a fixed flat wall at speed v: undamped, the peak overlap is
-// v sqrt(m / kn) (DESIGN.md section 2). The refusal limit checks.max_overlap_fraction = 0.5 is
+// v sqrt(m / kn) (docs/design.md section 2.2). The refusal limit checks.max_overlap_fraction = 0.5 is
 // reached at v_lim = 0.5 r sqrt(kn / m). Expectation: 0.9 v_lim finishes (the overlap stays below
 // the limit: leapfrog at 0.1 dt_crit reproduces the peak to about 1 %), 1.1 v_lim is stopped as a
 // blow-up naming the overlap and the wall (exit code 3 in dem2d run, tests/cli/test_blowup_exit_code.sh).

@@ -7,43 +7,27 @@ The top boundary's upward displacement top_dy_m is the dilation; the floor's flo
 shear displacement.
 """
 
-import csv
-import json
 import math
-import re
+import sys
 from pathlib import Path
 
-
-def read_csv(path):
-    """Rows of a dem2d CSV (comment lines skipped) as dicts of floats."""
-    with open(path) as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
-    return [{k: float(v) for k, v in r.items()} for r in rows]
-
-
-def read_meta(path):
-    """The '# key = value' lines of a disc-state CSV."""
-    meta = {}
-    with open(path) as f:
-        for line in f:
-            if not line.startswith("#"):
-                break
-            m = re.match(r"#\s*(.+?)\s*=\s*(.+)$", line.strip())
-            if m:
-                meta[m.group(1)] = m.group(2)
-    return meta
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+import dem2d  # noqa: E402  (the run-folder reader, python/dem2d; standard library here)
+from dem2d.tables import read_meta  # noqa: E402,F401  (re-exported: the disc-state '# key = value' lines)
+from dem2d.tables import read_rows as read_csv  # noqa: E402  (re-exported: rows of a dem2d CSV as dicts)
 
 
 class Run:
     """One run folder: its summary, time series, final layer profile and scene name."""
 
     def __init__(self, folder):
-        self.folder = Path(folder)
-        self.name = self.folder.name
-        self.summary = json.loads((self.folder / "summary.json").read_text())
-        self.series = read_csv(self.folder / "timeseries.csv")
-        layers = self.folder / "layers_final.csv"
-        self.layers = read_csv(layers) if layers.exists() else []
+        run = dem2d.load_run(folder)
+        self.folder = run.folder
+        self.name = run.name
+        self.summary = run.summary
+        self.series = run.timeseries_table.rows()
+        layers = run.table("layers_final.csv")
+        self.layers = layers.rows() if layers else []
 
     def column(self, key):
         return [r[key] for r in self.series]

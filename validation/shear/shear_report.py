@@ -74,10 +74,10 @@ def check_preparation(ck, runs, profile):
                 c = ck.relative(name, "height", f"{name}: height of the consolidated sample", height, target, 0.15, "m",
                                 f"paper section IV: about 15 mm after consolidation (500 grains in 15 mm; here scaled to {p['grains']} grains in {p['width_m'] * 1e3:g} mm)",
                                 f"{ISSUE} check 1: within 15 %", notes=f"solid fraction {phi[state]:.3f}")
-                if not c["pass"]:  # the paper's height, not a defect: 2D discs pack denser than DESIGN.md's estimate
+                if not c["pass"]:  # the paper's height, not a defect: 2D discs pack denser than docs/design.md section 5's estimate
                     c["verdict"] = "differs from the paper"
                     c["notes"] += ("; the 15 mm of the paper would need a solid fraction near 0.63, but clusters of discs in 2D "
-                                   "consolidate to 0.70-0.76 here (DESIGN.md assumed 0.63 for size scale 2)")
+                                   "consolidate to 0.70-0.76 here (docs/design.md section 5 item 2 estimated 0.63 for size scale 2)")
             elif state == "loose":
                 ck.info(name, "height", f"{name}: height of the consolidated sample (single discs)", height, "m",
                         f"solid fraction {phi[state]:.3f}; the scaled paper height is {target * 1e3:.3g} mm (monodisperse discs pack denser)")
