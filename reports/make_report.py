@@ -29,7 +29,7 @@ For each entry of "figures" the assembler runs, with cwd = REPORT_DIR:
 * A figure fails (exit 1, figure named, gnuplot's stderr shown) when gnuplot exits
   non-zero, times out, or leaves no non-empty PNG behind.
 
-results.json schema, in short (every key required unless marked optional):
+results.json schema (docs/schemas/results.schema.json), in short (every key required unless marked optional):
     title, generated_utc, profile, solver{version, git, build},
     sections[{id, title, text}]                 text: blank line = new paragraph
     checks[{id, section, case, kind, title, measured, reference, unit, tolerance,

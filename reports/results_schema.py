@@ -1,27 +1,42 @@
 """Load and validate REPORT_DIR/results.json (written by the C++ validation runner).
 
-The schema is documented in make_report.py.  Validation collects every problem it
+The schema is docs/schemas/results.schema.json (summarised in make_report.py).  Validation collects every problem it
 finds (not only the first) so one run of the assembler tells the runner's author
 everything that is wrong; each message names the list, the index and the item's id.
 """
 
 import json
+from pathlib import Path
+
+# The schema itself is docs/schemas/results.schema.json (JSON Schema, also checked with
+# python3-jsonschema in tests/schemas); the key lists below are read from it, so there is one schema.
+SCHEMA_PATH = Path(__file__).resolve().parent.parent / "docs" / "schemas" / "results.schema.json"
+SCHEMA = json.loads(SCHEMA_PATH.read_text(encoding="utf-8"))
+_DEFS = SCHEMA["$defs"]
+
+
+def _types(prop):
+    """The JSON types a schema property allows ($ref and oneOf followed)."""
+    if "$ref" in prop:
+        return _types(_DEFS[prop["$ref"].rsplit("/", 1)[-1]])
+    if "oneOf" in prop:
+        return set().union(*(_types(p) for p in prop["oneOf"]))
+    t = prop.get("type", [])
+    return {t} if isinstance(t, str) else set(t)
+
 
 # Keys every item must carry.  Values may still be null where the schema allows it
 # (see NULLABLE); "notes" on checks and all of "provenance" are optional.
-TOP_KEYS = ["title", "generated_utc", "solver", "profile", "sections", "checks", "figures"]
-SOLVER_KEYS = ["version", "git", "build"]
-SECTION_KEYS = ["id", "title", "text"]
-CHECK_KEYS = ["id", "section", "case", "kind", "title", "measured", "reference", "unit",
-              "tolerance", "tolerance_mode", "error", "pass", "verdict",
-              "reference_source", "tolerance_source"]
-FIGURE_KEYS = ["id", "section", "case", "title", "caption", "script", "data"]
+TOP_KEYS = SCHEMA["required"]
+SOLVER_KEYS = SCHEMA["properties"]["solver"]["required"]
+SECTION_KEYS = _DEFS["section"]["required"]
+CHECK_KEYS = _DEFS["check"]["required"]
+FIGURE_KEYS = _DEFS["figure"]["required"]
 
 # Keys of a check that may be null (an "info" check has no reference or tolerance).
-NULLABLE = {"measured", "reference", "unit", "tolerance", "error",
-            "reference_source", "tolerance_source", "notes"}
+NULLABLE = {k for k, p in _DEFS["check"]["properties"].items() if "null" in _types(p)}
 # Keys of a check that hold values (number, string or null) rather than plain text.
-VALUE_KEYS = {"measured", "reference", "error"}
+VALUE_KEYS = {k for k, p in _DEFS["check"]["properties"].items() if p == {"$ref": "#/$defs/value"}}
 
 
 class ResultsError(Exception):

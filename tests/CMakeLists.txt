@@ -69,3 +69,11 @@ add_test(NAME python.reader
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(python.reader PROPERTIES LABELS "python;fast" TIMEOUT 300
                      ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>")
+
+# docs/schemas: summary.json of real runs and results.json of dem2d-validate and of the committed
+# reports, validated with Debian's python3-jsonschema.
+add_test(NAME schemas.outputs
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/schemas -p "test_*.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(schemas.outputs PROPERTIES LABELS "python;fast" TIMEOUT 300
+                     ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>;DEM2D_VALIDATE=$<TARGET_FILE:dem2d-validate>")

@@ -1,4 +1,4 @@
-// dem2d-validate: runs validation cases and writes OUT/results.json (schema: reports/make_report.py)
+// dem2d-validate: runs validation cases and writes OUT/results.json (schema: docs/schemas/results.schema.json)
 // and OUT/data/<case>/ for the figures.
 //   dem2d-validate [--out DIR] [--case PREFIX ...] [--list]
 // Exit code 0 if every check passed (or differs from the paper), 1 if any failed, 2 on bad arguments.
