@@ -1,0 +1,69 @@
+#include "app/usage.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace dem2d {
+namespace {
+
+const char* kRun =
+    "usage: dem2d run SCENE.toml --out DIR [--quiet] [--resume]\n"
+    "  Runs the scene (docs/scene_reference.md) and writes its outputs into DIR: summary.json,\n"
+    "  timeseries.csv, state_final.csv and the optional files the scene asks for (docs/scene_reference.md,\n"
+    "  \"Output files\"; read them with python/dem2d, docs/python.md).\n"
+    "  --out DIR, --out=DIR  the output folder (created if missing; files of the same names are replaced)\n"
+    "  --quiet               no progress on stderr\n"
+    "  --resume              continue from DIR/checkpoint.bin, bit-identical to an uninterrupted run\n"
+    "  exit codes: 0 ok, 1 failure, 2 bad input, 3 numerical blow-up, 4 not at rest ([stop]),\n"
+    "              128 + signal when stopped by SIGINT/SIGTERM (a checkpoint is written)\n";
+const char* kCheck =
+    "usage: dem2d check SCENE.toml\n"
+    "  Checks a scene file and prints the discs, walls, derived time step and steps; nothing is written.\n"
+    "  exit codes: 0 ok, 2 bad input (the message names the file, line, key and reason)\n";
+const char* kBench =
+    "usage: dem2d bench [--n N,...] [--steps S] [--state FILE] [--json FILE] [--write-state DIR]\n"
+    "  Throughput benchmark: particle-steps per second of settled packings of N discs (default\n"
+    "  700,2700,10800), the kernel alone and with the energy audit; --state times a given disc-state\n"
+    "  file, --write-state writes the settled packings, --json writes the results.\n";
+const char* kClusters =
+    "usage: dem2d clusters [--json]\n"
+    "  The cluster catalogue (Table 2 sizes, geometry, Lees angularity) and, for every type and disc,\n"
+    "  what remains when it breaks off, in both declustering modes (compare with the paper's Table 1).\n";
+
+}  // namespace
+
+const char* usage_all() {
+  static const std::string all = std::string("dem2d: 2D DEM with breakable clusters (docs/design.md)\n") + kRun + kCheck +
+                                 kBench + kClusters +
+                                 "usage: dem2d --help | dem2d COMMAND --help\n"
+                                 "exit codes: 0 ok, 1 failure, 2 bad input, 3 numerical blow-up\n";
+  return all.c_str();
+}
+
+const char* usage_of(const std::string& command) {
+  if (command == "run") return kRun;
+  if (command == "check") return kCheck;
+  if (command == "bench") return kBench;
+  if (command == "clusters") return kClusters;
+  return nullptr;
+}
+
+std::vector<std::string> split_equals(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (const std::string& a : args) {
+    const std::size_t eq = a.find('=');
+    if (a.rfind("--", 0) == 0 && eq != std::string::npos && eq > 2) {
+      out.push_back(a.substr(0, eq));
+      out.push_back(a.substr(eq + 1));
+    } else {
+      out.push_back(a);
+    }
+  }
+  return out;
+}
+
+bool asks_for_help(const std::vector<std::string>& args) {
+  return std::any_of(args.begin(), args.end(), [](const std::string& a) { return a == "--help" || a == "-h"; });
+}
+
+}  // namespace dem2d
