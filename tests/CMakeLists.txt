@@ -77,3 +77,10 @@ add_test(NAME schemas.outputs
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(schemas.outputs PROPERTIES LABELS "python;fast" TIMEOUT 300
                      ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>;DEM2D_VALIDATE=$<TARGET_FILE:dem2d-validate>")
+
+# The VTK frames and run.pvd of a real run, opened with VTK's own readers (Debian's python3-vtk9).
+add_test(NAME python.vtk_frames
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/python/tests -p "test_vtk*.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python.vtk_frames PROPERTIES LABELS "python;fast" TIMEOUT 300
+                     ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>")

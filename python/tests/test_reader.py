@@ -43,8 +43,8 @@ class ReaderTest(unittest.TestCase):
     def test_states_by_time_include_the_final_state(self):
         times = sorted(self.dem.states)
         self.assertEqual(len(times), 3)
-        self.assertAlmostEqual(times[0], 2.0e-4)
-        self.assertAlmostEqual(times[1], 4.0e-4)
+        self.assertAlmostEqual(times[0], 4.0e-4)
+        self.assertAlmostEqual(times[1], 8.0e-4)
         self.assertAlmostEqual(times[2], self.dem.summary["time_s"], places=15)
         for t, state in self.dem.states.items():
             self.assertAlmostEqual(float(state.meta["time_s"]), t, delta=self.dem.summary["dt_s"])

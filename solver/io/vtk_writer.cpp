@@ -6,11 +6,15 @@
 
 namespace dem2d {
 
-std::string vtk_polydata(const Simulation& sim) {
+std::string vtk_polydata(const Simulation& sim, double time_s) {
   const Discs& d = sim.discs;
   const std::size_t n = d.size();
   const auto& index = sim.index_of_id();
   std::string o = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n";
+  char t[64];
+  std::snprintf(t, sizeof t, "%.17g", time_s);
+  o += "<FieldData>\n<DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">\n" + std::string(t) +
+       "\n</DataArray>\n</FieldData>\n";
   o += "<Piece NumberOfPoints=\"" + std::to_string(n) + "\" NumberOfVerts=\"" + std::to_string(n) + "\">\n";
   char b[160];
   auto array = [&](const char* name, int comps, auto value) {
@@ -24,6 +28,7 @@ std::string vtk_polydata(const Simulation& sim) {
   o += "<Points>\n";
   array("position", 3, [&](std::size_t i, char* s) { std::snprintf(s, 160, "%.9g %.9g 0\n", d.x[i], d.y[i]); });
   o += "</Points>\n<PointData Scalars=\"radius\">\n";
+  array("id", 1, [&](std::size_t i, char* s) { std::snprintf(s, 160, "%d\n", d.id[i]); });
   array("radius", 1, [&](std::size_t i, char* s) { std::snprintf(s, 160, "%.9g\n", d.radius[i]); });
   array("velocity", 3, [&](std::size_t i, char* s) { std::snprintf(s, 160, "%.9g %.9g 0\n", sim.vx_now(i), sim.vy_now(i)); });
   array("omega", 1, [&](std::size_t i, char* s) { std::snprintf(s, 160, "%.9g\n", sim.omega_now(i)); });

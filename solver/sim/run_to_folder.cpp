@@ -17,7 +17,7 @@
 #include "io/disc_state_csv.hpp"
 #include "io/json.hpp"
 #include "io/text_file.hpp"
-#include "io/vtk_writer.hpp"
+#include "io/vtk_collection.hpp"
 #include "observe/breakage.hpp"
 #include "observe/layer_profile.hpp"
 #include "observe/rest_criterion.hpp"
@@ -260,10 +260,8 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
       ++next_state;
     }
     if (s.vtk_interval > 0 && k % s.vtk_interval == 0) {
-      char name[64];
-      std::snprintf(name, sizeof name, "vtk/discs_%09ld.vtp", k);
       sim.observe();
-      write(name, vtk_polydata(sim));
+      for (const auto& [name, text] : vtk_frame(sim, k, s.dt)) write(name, text);
     }
     if (row_due && (k % s.checkpoint_interval == 0 || stop_signal != 0) && k < s.steps) {
       save_checkpoint(k);
@@ -300,6 +298,7 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
     sim.observe();
     write_state(sim, "final");
   }
+  if (s.vtk_interval > 0) write("run.pvd", vtk_collection(written, s.dt));
   write("timeseries.csv", series);
   const Simulation& fin = blew_up ? *last_good : sim;
   if (sim.damage.enabled()) write("breakage_events.csv", break_events_csv(fin));

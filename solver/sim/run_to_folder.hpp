@@ -3,7 +3,7 @@
 //   timeseries.csv   one row per output interval (units in the header)
 //   summary.json     what ran, how it ended, final energies and wall forces, CPU time
 //   state_final.csv  disc state at the end (disc_state_csv.hpp); state_t<time>.csv at requested times
-//   vtk/discs_<step>.vtp when output.vtk_interval_steps > 0
+//   vtk/{discs,forces,walls}_<step>.vtp and run.pvd when output.vtk_interval_steps > 0
 // Every file is written atomically. On a blow-up the run stops, writes state_last_good.csv (the last
 // state that passed the checks), the time series up to it and summary.json with status "blow-up",
 // and returns exit code 3.
