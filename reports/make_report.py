@@ -187,6 +187,7 @@ def check_row(check):
         "reference_source": check["reference_source"] or "",
         "tolerance_source": check["tolerance_source"] or "",
         "notes": check.get("notes") or "",
+        "invariant": bool(check.get("invariant")),
     }
 
 
@@ -206,7 +207,18 @@ def summary(rows):
             f"{counts['differ']} differ from the paper, {counts['info']} info")
     if counts["other"]:
         text += f", {counts['other']} with another verdict"
+    invariants = sum(r["invariant"] for r in rows)
+    if invariants:
+        text += f" ({invariants} of them invariants, counted apart in the table below)"
     return counts, text
+
+
+def verdict_counts(rows):
+    """Per verdict class, the comparisons and the invariants (checks marked "invariant": true:
+    properties that hold by construction, such as conservation or bit-identity) apart."""
+    classes = list(VERDICT_CLASS.values()) + ["other"]
+    return {"comparisons": {c: sum(r["verdict_class"] == c and not r["invariant"] for r in rows) for c in classes},
+            "invariants": {c: sum(r["verdict_class"] == c and r["invariant"] for r in rows) for c in classes}}
 
 
 def provenance_table(provenance):
@@ -239,13 +251,16 @@ def build_view(results, figure_files):
                          "src": figure_files[f["id"]]}
                         for f in results["figures"] if f["section"] == sid],
         })
+    for sec in sections:
+        sec["counts"] = verdict_counts(sec["checks"])
     counts, text = summary(rows)
     solver = results["solver"]
     return {
         "title": results["title"], "generated_utc": results["generated_utc"],
         "solver": f'{solver["version"]} (git {solver["git"]}, {solver["build"]} build)',
         "profile": results["profile"], "counts": counts, "summary": text,
-        "checks": rows, "sections": sections,
+        "checks": rows, "sections": sections, "totals": verdict_counts(rows),
+        "attention": [r for r in rows if r["verdict_class"] in ("fail", "differ", "other")],
         "provenance": provenance_table(results.get("provenance")),
     }
 

@@ -1,5 +1,9 @@
 """Render the report view (built by make_report.build_view) as one self-contained HTML page.
 
+The first screen: the verdict counts per section (comparisons and invariants apart), then the
+checks that fail or differ from the paper, then the figures; each section's full table of checks
+follows, collapsed (<details>). Tables wrap their text so that the page has no horizontal overflow
+at 1280 px (tests/report/test_report_layout.py renders it in headless chromium).
 Inline CSS only, no scripts, no external resources; the only links are to the PNGs
 in figures/ next to index.html.  Every piece of text from results.json goes through
 esc() -- nothing from the runner is trusted as markup.
@@ -18,14 +22,19 @@ h2 { border-bottom: 2px solid #ccc; padding-bottom: 0.2em; margin-top: 2em; }
 nav { background: #f6f6f6; border: 1px solid #ddd; padding: 0.5em 1.5em; }
 nav ul { margin: 0.3em 0; padding-left: 1.2em; }
 .scroll { overflow-x: auto; margin: 0.8em 0; }
-table { border-collapse: collapse; font-size: 0.9em; }
+table { border-collapse: collapse; font-size: 0.9em; width: 100%; }
 th, td { border: 1px solid #ccc; padding: 0.3em 0.55em; text-align: left;
-         vertical-align: top; }
-th { background: #eee; }
+         vertical-align: top; overflow-wrap: anywhere; }
+table.counts td, table.counts th { text-align: right; overflow-wrap: normal; }
+table.counts td:first-child, table.counts th:first-child { text-align: left; }
+details { margin: 0.8em 0; }
+details > summary { cursor: pointer; font-weight: 600; }
+.invariant { color: #555; font-style: italic; }
+th { background: #eee; overflow-wrap: normal; }
 tr:nth-child(even) td { background: #fafafa; }
-td.num { text-align: right; font-family: "DejaVu Sans Mono", monospace; white-space: nowrap; }
+td.num { text-align: right; font-family: "DejaVu Sans Mono", monospace; overflow-wrap: normal; }
 td.id { font-family: "DejaVu Sans Mono", monospace; font-size: 0.95em; }
-td.verdict { font-weight: 700; white-space: nowrap; text-align: center; }
+td.verdict { font-weight: 700; text-align: center; overflow-wrap: normal; }
 td.verdict.pass { background: #c8ecc9; color: #0b5d1e; }
 td.verdict.fail { background: #f7c6c5; color: #8b0000; }
 td.verdict.differ { background: #fde2b0; color: #7a4a00; }
@@ -70,15 +79,53 @@ def render(view):
         "</head>",
         "<body>",
         header(view),
+        '<h2 id="summary">Verdicts per section</h2>',
+        counts_table(view),
+        '<h2 id="attention">Checks that fail or differ from the paper</h2>',
+        checks_table(view["attention"], SUMMARY_COLUMNS, link_to_section=True) if view["attention"]
+        else '<p>None: every check passes or is a recorded value (info).</p>',
+        figures_block(view),
         toc(view),
-        '<h2 id="summary">Summary of all checks</h2>',
-        checks_table(view["checks"], SUMMARY_COLUMNS, link_to_section=True),
     ]
     parts += [section(s) for s in view["sections"]]
     if view["provenance"]:
         parts.append(provenance(view["provenance"]))
     parts += ["</body>", "</html>", ""]
     return "\n".join(parts)
+
+
+COUNT_COLUMNS = [("pass", "pass"), ("fail", "fail"), ("differs from the paper", "differ"), ("info", "info")]
+
+
+def counts_table(view):
+    """One row per section: its comparisons by verdict, then its invariants by verdict."""
+    head = ("<tr><th>section</th>" + "".join(f"<th>{esc(h)}</th>" for h, _ in COUNT_COLUMNS)
+            + "<th>invariants pass</th><th>invariants fail</th><th>figures</th></tr>")
+
+    def row(name, counts, figures):
+        comp, inv = counts["comparisons"], counts["invariants"]
+        cells = [f'<td class="verdict {c if comp[c] and c != "pass" else ""}">{comp[c]}</td>' for _, c in COUNT_COLUMNS]
+        cells += [f"<td>{inv['pass']}</td>",
+                  f'<td class="verdict {"fail" if inv["fail"] else ""}">{inv["fail"]}</td>', f"<td>{figures}</td>"]
+        return f"<tr><td>{name}</td>" + "".join(cells) + "</tr>"
+
+    body = [row(f'<a href="#{s["anchor"]}">{esc(s["title"])}</a>', s["counts"], len(s["figures"]))
+            for s in view["sections"]]
+    body.append(row("<b>all</b>", view["totals"], sum(len(s["figures"]) for s in view["sections"])))
+    note = ('<p class="small">Comparisons are checks against a reference (closed form, the paper, an '
+            "independent computation, a golden regression); invariants are properties that hold by "
+            "construction (conservation, bit-identity, fixed boundaries) and are counted apart.</p>")
+    return ('<div class="scroll"><table class="counts">\n<thead>' + head + "</thead>\n<tbody>\n"
+            + "\n".join(body) + "\n</tbody></table></div>\n" + note)
+
+
+def figures_block(view):
+    parts = []
+    for s in view["sections"]:
+        if s["figures"]:
+            parts.append(f'<h3>{esc(s["title"])}</h3>')
+            parts += [figure(f) for f in s["figures"]]
+    return '<h2 id="figures">Figures</h2>\n' + "\n".join(parts) if parts else ""
 
 
 def header(view):
@@ -91,8 +138,10 @@ def header(view):
 
 
 def toc(view):
-    """Table of contents: summary, each section (with its check/figure counts), provenance."""
-    items = ['<li><a href="#summary">Summary of all checks</a></li>']
+    """Table of contents: the first screen's parts, each section (with its counts), provenance."""
+    items = ['<li><a href="#summary">Verdicts per section</a></li>',
+             '<li><a href="#attention">Checks that fail or differ from the paper</a></li>',
+             '<li><a href="#figures">Figures</a></li>']
     for s in view["sections"]:
         counts = (f'{plural(len(s["checks"]), "check")}, '
                   f'{plural(len(s["figures"]), "figure")}')
@@ -118,6 +167,8 @@ def checks_table(rows, columns, link_to_section=False):
                 text = f'<a href="#{r["anchor"]}">{text}</a>'
             if key == "verdict":
                 cls = f'verdict {r["verdict_class"]}'
+            if key == "kind" and r.get("invariant"):
+                text = f'<span class="invariant">invariant</span> &middot; {text}'
             cells.append(f'<td class="{cls}">{text}</td>' if cls else f"<td>{text}</td>")
         row_id = "" if link_to_section else f' id="{r["anchor"]}"'
         body.append(f"<tr{row_id}>" + "".join(cells) + "</tr>")
@@ -129,11 +180,14 @@ def section(s):
     parts = [f'<h2 id="{s["anchor"]}">{esc(s["title"])}</h2>']
     parts += [f"<p>{esc(p)}</p>" for p in s["paragraphs"]]
     if s["checks"]:
-        parts.append("<h3>Checks</h3>")
+        invariants = sum(r["invariant"] for r in s["checks"])
+        label = plural(len(s["checks"]), "check") + (f", {invariants} of them invariants" if invariants else "")
+        parts.append(f"<details><summary>All {esc(label)} of this section</summary>")
         parts.append(checks_table(s["checks"], SECTION_COLUMNS))
+        parts.append("</details>")
     if s["figures"]:
-        parts.append("<h3>Figures</h3>")
-    parts += [figure(f) for f in s["figures"]]
+        parts.append(f'<p class="small">Figures of this section: '
+                     + ", ".join(f'<a href="#{f["anchor"]}">{esc(f["title"])}</a>' for f in s["figures"]) + "</p>")
     return "\n".join(parts)
 
 
@@ -152,5 +206,6 @@ def provenance(table):
     head = "".join(f"<th>{esc(c)}</th>" for c in table["columns"])
     body = "\n".join("<tr>" + "".join(f"<td>{esc(v)}</td>" for v in row) + "</tr>"
                      for row in table["rows"])
-    return ('<h2 id="provenance">Provenance</h2>\n<div class="scroll"><table>\n'
-            f"<thead><tr>{head}</tr></thead>\n<tbody>\n{body}\n</tbody></table></div>")
+    return ('<h2 id="provenance">Provenance</h2>\n<details><summary>The provenance of every case</summary>\n'
+            '<div class="scroll"><table>\n'
+            f"<thead><tr>{head}</tr></thead>\n<tbody>\n{body}\n</tbody></table></div>\n</details>")

@@ -84,3 +84,12 @@ add_test(NAME python.vtk_frames
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(python.vtk_frames PROPERTIES LABELS "python;fast" TIMEOUT 300
                      ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>")
+
+# The report page at 1280 px in Debian's headless chromium: no horizontal overflow, the first
+# screen's order, the verdict counts (tests/report/test_report_layout.py). A missing chromium is a
+# failure (scripts/install_deps.sh installs it).
+add_test(NAME report.layout_chromium
+         COMMAND python3 -m unittest ${PROJECT_SOURCE_DIR}/tests/report/test_report_layout.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/report)
+set_tests_properties(report.layout_chromium PROPERTIES LABELS "report;fast" TIMEOUT 300
+                     FAIL_REGULAR_EXPRESSION "skipped")

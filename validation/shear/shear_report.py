@@ -36,6 +36,11 @@ ISSUE = "issue 'interface shear test'"
 SECTION = "shear"
 
 
+# Checks of properties that hold by construction (a fixed boundary, a partition, glued discs, resume
+# bit-identity): marked "invariant" in results.json, counted apart from the comparisons in the report.
+INVARIANTS = {"top_fixed", "layers_partition", "glued_exact", "resume_bit_identical"}
+
+
 def load_runs(runs_dir):
     runs = {}
     for d in sorted(Path(runs_dir).iterdir()):
@@ -425,6 +430,9 @@ def main():
             {"title": f"dem2d shear campaign report: {args.profile}", "generated_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
              "profile": args.profile, "solver": {"version": "0.1", "git": git or "unknown", "build": "Release"},
              "sections": [], "checks": [], "figures": []}, indent=1))
+    for c in ck.checks:  # properties that hold by construction: counted apart from the comparisons
+        if c["id"].rsplit(".", 1)[-1] in INVARIANTS:
+            c["invariant"] = True
     failed = ck.merge_into(results_path, "Interface shear test (paper section IV)", section_text(args.profile, runs))
     failed += paper.merge_into(results_path, "The paper's claims", PAPER_TEXT)
     failed += regression.merge_into(results_path, "Golden regression of the shear campaign", golden.__doc__.split("Standard library")[0].strip())
