@@ -3,8 +3,8 @@
 // Linear spring-dashpot, no tension (contact/contact_law.hpp): m* d'' + c d' + kn d = 0 while the
 // force kn d + c d' is positive; omega0^2 = kn / m*, zeta = c / (2 sqrt(kn m*)).
 //   undamped: contact duration t_c = pi / omega0, peak overlap v / omega0, restitution 1;
-//   damped, the contact ends when the FORCE returns to zero (Schwager & Poschel 2007; derived in
-//   ../shared/reference/analytic_benchmarks.md sec. 2.2 and re-derived here):
+//   damped, the contact ends when the FORCE returns to zero (Schwager & Poschel 2007; derived
+//   here):
 //     omega0 t_F = 2 arccos(zeta) / sqrt(1 - zeta^2),   e = exp(-zeta omega0 t_F).
 #include <cmath>
 

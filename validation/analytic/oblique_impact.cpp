@@ -1,6 +1,6 @@
 // Analytic case 5 of the solver-core issue: oblique impacts in the gross-sliding regime
-// (Chung & Ooi 2011, tests 6 and 7, transferred to 2D discs with the linear model;
-// ../shared/reference/analytic_benchmarks.md sec. 1.2 and 3.1).
+// (Chung & Ooi 2011, Granular Matter 13, 643-656, tests 6 and 7, transferred to 2D discs with the
+// linear model; the closed forms are derived below).
 //   Test 6 analogue: a disc with spin omega0 and normal speed v_n, no tangential speed, onto a flat
 //   wall. If r omega0 >= 3 mu (1 + e) v_n the contact slides throughout; the tangential impulse is
 //   mu J_n = mu m (1 + e) v_n, hence |v_t'| = mu (1 + e) v_n and r omega' = r omega0 - 2 mu (1 + e) v_n

@@ -8,7 +8,7 @@ const std::vector<Section>& report_sections() {
        "Closed-form two-body and single-disc problems for the linear spring-dashpot contact with a Coulomb slider, the "
        "central-difference integrator, the walls and the periodic seam. Each check states its closed form and where its "
        "tolerance comes from (the solver-core issue, or the discretisation error of the scheme). The formulas are derived in "
-       "the case sources under validation/analytic/ and in ../shared/reference/analytic_benchmarks.md."},
+       "the case sources under validation/analytic/."},
       {"clusters", "Clusters, damage and declustering",
        "Clusters of 3-7 discs joined by linear-elastic bonds (paper section I.A), the sliding-work damage criterion of Eq. 1 "
        "(W_i >= W0 V_i), an overstress criterion on bond forces, and declustering by the paper's Table 1 (mode table) or by "
