@@ -65,3 +65,35 @@ set_tests_properties(golden.grain_scenes_current PROPERTIES LABELS "golden;fast"
 # The committed shear-test scenes are what validation/shear/make_scenes.py writes (edit the script).
 add_test(NAME scenes.shear_up_to_date COMMAND python3 ${PROJECT_SOURCE_DIR}/validation/shear/make_scenes.py --check)
 set_tests_properties(scenes.shear_up_to_date PROPERTIES LABELS "fast" TIMEOUT 60)
+
+# The Python reader of run folders (python/dem2d; Debian's python3-numpy, hence /usr/bin/python3),
+# against a real short run.
+add_test(NAME python.reader
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/python/tests -p "test_reader*.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python.reader PROPERTIES LABELS "python;fast" TIMEOUT 300
+                     ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>")
+
+# docs/schemas: summary.json of real runs and results.json of dem2d-validate and of the committed
+# reports, validated with Debian's python3-jsonschema.
+add_test(NAME schemas.outputs
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/schemas -p "test_*.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(schemas.outputs PROPERTIES LABELS "python;fast" TIMEOUT 300
+                     ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>;DEM2D_VALIDATE=$<TARGET_FILE:dem2d-validate>")
+
+# The VTK frames and run.pvd of a real run, opened with VTK's own readers (Debian's python3-vtk9).
+add_test(NAME python.vtk_frames
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/python/tests -p "test_vtk*.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python.vtk_frames PROPERTIES LABELS "python;fast" TIMEOUT 300
+                     ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>")
+
+# The report page at 1280 px in Debian's headless chromium: no horizontal overflow, the first
+# screen's order, the verdict counts (tests/report/test_report_layout.py). A missing chromium is a
+# failure (scripts/install_deps.sh installs it).
+add_test(NAME report.layout_chromium
+         COMMAND python3 -m unittest ${PROJECT_SOURCE_DIR}/tests/report/test_report_layout.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/report)
+set_tests_properties(report.layout_chromium PROPERTIES LABELS "report;fast" TIMEOUT 300
+                     FAIL_REGULAR_EXPRESSION "skipped")

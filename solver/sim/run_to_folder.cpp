@@ -17,7 +17,7 @@
 #include "io/disc_state_csv.hpp"
 #include "io/json.hpp"
 #include "io/text_file.hpp"
-#include "io/vtk_writer.hpp"
+#include "io/vtk_collection.hpp"
 #include "observe/breakage.hpp"
 #include "observe/layer_profile.hpp"
 #include "observe/rest_criterion.hpp"
@@ -76,7 +76,7 @@ std::string timeseries_row(Simulation& sim, const InitialSizes& initial, const R
                   e.kinetic, e.elastic, e.external, sim.contact_count(), e.sliding_work, sw);
   std::string row = b;
   if (sim.settings.periodic_width > 0) {
-    // DESIGN.md sec. 2: the sliding work (Eq. 2, once per contact) over the domain width x thickness
+    // docs/design.md section 2.7: the sliding work (Eq. 2, once per contact) over the domain width x thickness
     std::snprintf(b, sizeof b, ",%.12g", e.sliding_work / (sim.settings.periodic_width * sim.settings.thickness));
     row += b;
   }
@@ -260,10 +260,8 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
       ++next_state;
     }
     if (s.vtk_interval > 0 && k % s.vtk_interval == 0) {
-      char name[64];
-      std::snprintf(name, sizeof name, "vtk/discs_%09ld.vtp", k);
       sim.observe();
-      write(name, vtk_polydata(sim));
+      for (const auto& [name, text] : vtk_frame(sim, k, s.dt)) write(name, text);
     }
     if (row_due && (k % s.checkpoint_interval == 0 || stop_signal != 0) && k < s.steps) {
       save_checkpoint(k);
@@ -300,6 +298,7 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
     sim.observe();
     write_state(sim, "final");
   }
+  if (s.vtk_interval > 0) write("run.pvd", vtk_collection(written, s.dt));
   write("timeseries.csv", series);
   const Simulation& fin = blew_up ? *last_good : sim;
   if (sim.damage.enabled()) write("breakage_events.csv", break_events_csv(fin));

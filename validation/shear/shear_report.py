@@ -36,6 +36,11 @@ ISSUE = "issue 'interface shear test'"
 SECTION = "shear"
 
 
+# Checks of properties that hold by construction (a fixed boundary, a partition, glued discs, resume
+# bit-identity): marked "invariant" in results.json, counted apart from the comparisons in the report.
+INVARIANTS = {"top_fixed", "layers_partition", "glued_exact", "resume_bit_identical"}
+
+
 def load_runs(runs_dir):
     runs = {}
     for d in sorted(Path(runs_dir).iterdir()):
@@ -74,10 +79,10 @@ def check_preparation(ck, runs, profile):
                 c = ck.relative(name, "height", f"{name}: height of the consolidated sample", height, target, 0.15, "m",
                                 f"paper section IV: about 15 mm after consolidation (500 grains in 15 mm; here scaled to {p['grains']} grains in {p['width_m'] * 1e3:g} mm)",
                                 f"{ISSUE} check 1: within 15 %", notes=f"solid fraction {phi[state]:.3f}")
-                if not c["pass"]:  # the paper's height, not a defect: 2D discs pack denser than DESIGN.md's estimate
+                if not c["pass"]:  # the paper's height, not a defect: 2D discs pack denser than docs/design.md section 5's estimate
                     c["verdict"] = "differs from the paper"
                     c["notes"] += ("; the 15 mm of the paper would need a solid fraction near 0.63, but clusters of discs in 2D "
-                                   "consolidate to 0.70-0.76 here (DESIGN.md assumed 0.63 for size scale 2)")
+                                   "consolidate to 0.70-0.76 here (docs/design.md section 5 item 2 estimated 0.63 for size scale 2)")
             elif state == "loose":
                 ck.info(name, "height", f"{name}: height of the consolidated sample (single discs)", height, "m",
                         f"solid fraction {phi[state]:.3f}; the scaled paper height is {target * 1e3:.3g} mm (monodisperse discs pack denser)")
@@ -425,6 +430,9 @@ def main():
             {"title": f"dem2d shear campaign report: {args.profile}", "generated_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
              "profile": args.profile, "solver": {"version": "0.1", "git": git or "unknown", "build": "Release"},
              "sections": [], "checks": [], "figures": []}, indent=1))
+    for c in ck.checks:  # properties that hold by construction: counted apart from the comparisons
+        if c["id"].rsplit(".", 1)[-1] in INVARIANTS:
+            c["invariant"] = True
     failed = ck.merge_into(results_path, "Interface shear test (paper section IV)", section_text(args.profile, runs))
     failed += paper.merge_into(results_path, "The paper's claims", PAPER_TEXT)
     failed += regression.merge_into(results_path, "Golden regression of the shear campaign", golden.__doc__.split("Standard library")[0].strip())
