@@ -45,11 +45,12 @@ PAPER = _paper_parameters()
 # is repeated in the report).
 INCONSISTENCIES = [
     "33.3 N is called 35 kPa, but 33.3 N over 15 mm x 1 mm is 2.22 MPa; the scenes apply the force "
-    "(33.3 N per 15 mm of width), which gives breakage within 6.3 mm of shear.",
+    "as a force per width, 33.3 N per 15 mm = 2220 N/m (2.22 MPa), which gives breakage within 6.3 mm of shear.",
     "500 grains with the Table 2 sizes read as diameters fill only a 3-4 mm bed, not 15 mm; the scenes "
     "use size_scale = 2 (sizes read as radii), which gives a bed of about 13 mm (see the report's measured height).",
-    "A 0.9 mm (3D) tooth period does not divide the 15 mm periodic width; the scenes use 17 teeth "
-    "(period 0.882 mm) in 15 mm and 7 teeth (0.857 mm) in the quick profile's 6 mm.",
+    "The tooth period 3D (D: the single disc's diameter, 0.3 mm x size_scale) does not divide the periodic "
+    "width in general; the scenes use the whole number of teeth nearest to width / 3D: at size scale 2 "
+    "(3D = 1.8 mm) 8 teeth of 1.875 mm in 15 mm and 3 teeth of 2 mm in the quick profile's 6 mm.",
     "Shear velocity, damping and density are not given; the scenes use 0.1 m/s (inertial number about "
     "1e-4), damping ratio 0.1 and quartz, 2650 kg/m^3; the report's velocity-halving study checks the velocity.",
 ]
@@ -68,18 +69,24 @@ COMMON = {
     "dense_min_duration_s": 2.0e-3,
 }
 
+# A profile: width_m, grains (the grain count: any, so that a bed height can be matched at any scale),
+# shear_displacement_m, region_top_m (top of the region the grains are placed in at random), and
+# optionally size_scale (default COMMON) and load_N_per_m (default the paper's 33.3 N per 15 mm).
+# The tooth count follows from the width and the size scale (teeth()).
 PROFILES = {
     # the paper's test
-    "paper": {"width_m": 0.015, "grains": 500, "teeth": 17, "shear_displacement_m": 6.3e-3,
-              "region_top_m": 0.028},
+    "paper": {"width_m": 0.015, "grains": 500, "shear_displacement_m": 6.3e-3, "region_top_m": 0.028},
     # the same test in a 6 mm wide domain (area ratio (6/15)^2 = 0.16, 80 grains), 2 mm of shear
-    "quick": {"width_m": 0.006, "grains": 80, "teeth": 7, "shear_displacement_m": 2.0e-3,
-              "region_top_m": 0.011},
+    "quick": {"width_m": 0.006, "grains": 80, "shear_displacement_m": 2.0e-3, "region_top_m": 0.011},
     # W0 calibration (issue 'validation harness and reports' item 2): the quick geometry, C5A dense,
     # constant volume and constant stress, for W0 = 1e6 .. 1e8 J/m^3
-    "w0-sweep": {"width_m": 0.006, "grains": 80, "teeth": 7, "shear_displacement_m": 2.0e-3,
-                 "region_top_m": 0.011},
+    "w0-sweep": {"width_m": 0.006, "grains": 80, "shear_displacement_m": 2.0e-3, "region_top_m": 0.011},
 }
+# Keys added to the [discs_file] table of every shear scene, as (key, value): the value is TOML text in
+# which {base} is the preparation's run folder, e.g. ("contacts_path", '"{base}/contacts_final.csv"')
+# or ("sliding_work", '"keep"'). One line per key.
+SHEAR_DISCS_FILE_KEYS = [
+]
 W0_SWEEP = [1e6, 3e6, 1e7, 3e7, 1e8]
 
 TYPES = ["Single", "C3", "C4", "C5A", "CMIX"]
@@ -98,20 +105,44 @@ def header(profile, name, what):
     return "\n".join(lines) + "\n"
 
 
+def size_scale(p):
+    return p.get("size_scale", COMMON["size_scale"])
+
+
+def load_per_width(p):
+    """Normal load per unit width (N/m): the paper's 33.3 N per 15 mm unless the profile says otherwise."""
+    return p.get("load_N_per_m", PAPER["normal_force_N"] / PAPER["width_m"])
+
+
 def platen_force(p):
-    """33.3 N per 15 mm of width: the same normal stress in a narrower domain."""
-    return PAPER["normal_force_N"] * p["width_m"] / PAPER["width_m"]
+    """The load per width times the width: the same normal stress in a narrower domain."""
+    return load_per_width(p) * p["width_m"]
 
 
 def sample_mass(p):
     """Every grain type has the disc area of one Single disc (DESIGN.md); radius 0.15 mm x size_scale."""
-    r = 0.15e-3 * COMMON["size_scale"]
+    r = 0.5 * PAPER["single_diameter_m"] * size_scale(p)
     return p["grains"] * COMMON["density_kg_m3"] * math.pi * r * r * COMMON["thickness_m"]
 
 
+def teeth(p):
+    """Paper section IV: period 3D, D the single disc's diameter (0.3 mm x size_scale); the nearest whole
+    number of teeth in the periodic width."""
+    period = PAPER["tooth_period_D"] * PAPER["single_diameter_m"] * size_scale(p)
+    return max(1, round(p["width_m"] / period))
+
+
+# the derived tooth count, for readers of PROFILES (validation/trade); the scenes use teeth(p)
+for _p in PROFILES.values():
+    _p["teeth"] = teeth(_p)
+
+
+def tooth_period(p):
+    return p["width_m"] / teeth(p)
+
+
 def tooth_height(p):
-    period = p["width_m"] / p["teeth"]
-    return 0.5 * period * math.tan(math.radians(PAPER["tooth_angle_deg"]))
+    return 0.5 * tooth_period(p) * math.tan(math.radians(PAPER["tooth_angle_deg"]))
 
 
 def blocks_common(p, name, description, duration, friction, dt_fraction=None):
@@ -139,9 +170,10 @@ damping_ratio = {COMMON['damping_ratio']}
 
 
 def floor_block(p, velocity):
-    period = p["width_m"] / p["teeth"]
+    period = tooth_period(p)
+    three_d = PAPER["tooth_period_D"] * PAPER["single_diameter_m"] * size_scale(p)
     return f"""
-# the rough structure surface: +-45 degree sawtooth, {p['teeth']} teeth of {period * 1e3:.4f} mm (paper: 3D = 0.9 mm)
+# the rough structure surface: +-45 degree sawtooth, {teeth(p)} teeth of {period * 1e3:.4f} mm (paper: 3D = {three_d * 1e3:.4g} mm at size scale {size_scale(p):g})
 [[wall]]
 name = "floor"
 shape = "sawtooth"
@@ -155,62 +187,67 @@ velocity_m_s = [{num(velocity)}, 0.0]
 def servo_platen(p, point):
     where = "point_from_discs_file = true" if point is None else f"point_m = [0.0, {num(point)}]"
     return f"""
-# consolidation: the top boundary pressed down by a servo holding {platen_force(p):.4g} N (33.3 N per 15 mm)
+# consolidation: the top boundary pressed down by a servo holding {platen_force(p):.4g} N ({load_per_width(p):.4g} N/m of width)
 [[wall]]
 name = "top"
 {where}
 normal = [0.0, -1.0]
 motion = "servo"
 load_N = [0.0, {num(-platen_force(p))}]
-servo_max_speed_m_s = {COMMON['servo_max_speed_m_s']}
+servo_max_speed_m_s = {p.get('servo_max_speed_m_s', COMMON['servo_max_speed_m_s'])}
 """
 
 
-def discs_file(profile, case, clusters):
+def discs_file(profile, case, clusters, extra=()):
     base = f"{RUNS_FROM_SCENE}/{profile}/{case}"
     text = f"\n[discs_file]\npath = \"{base}/state_final.csv\"\n"
     if clusters:
         text += f"clusters_path = \"{base}/clusters_final.toml\"\n"
+    for key, value in extra:
+        text += f"{key} = {value.format(base=base)}\n"
     return text
 
 
-def loose_scene(profile, p, grain):
+def loose_scene(profile, p, grain, name=None, seed=None):
+    """Preparation, loose; p may set prep_friction (the friction while consolidating, default the paper's)
+    and servo_max_speed_m_s (the platen's approach speed)."""
     h = tooth_height(p)
-    name = f"{grain}_loose"
+    name = name or f"{grain}_loose"
     text = header(profile, name, f"Sample preparation, loose: {p['grains']} {grain} grains at random, consolidated until at rest.")
-    text += blocks_common(p, name, "loose sample: random grains consolidated by the top boundary", COMMON["prepare_max_duration_s"], PAPER["friction"])
+    text += blocks_common(p, name, "loose sample: random grains consolidated by the top boundary", COMMON["prepare_max_duration_s"],
+                          p.get("prep_friction", PAPER["friction"]))
     text += f"""
 [[sample]]
 grains = "{grain}"
 count = {p['grains']}
 region_m = [0.0, {num(h + 1e-5)}, {num(p['width_m'])}, {num(p['region_top_m'])}]
-seed = {SEEDS[grain]}
-size_scale = {COMMON['size_scale']}
+seed = {seed or SEEDS[grain]}
+size_scale = {size_scale(p)}
 """
     text += floor_block(p, 0.0) + servo_platen(p, p["region_top_m"] + 1e-5)
     text += "\n[stop]\nat_rest = true\n"
     return name, text
 
 
-def dense_scene(profile, p, grain):
-    name = f"{grain}_dense"
+def dense_scene(profile, p, grain, name=None, loose_case=None):
+    name = name or f"{grain}_dense"
     text = header(profile, name, "Sample preparation, dense: the loose sample consolidated again with friction 0 (paper section IV).")
     text += blocks_common(p, name, "dense sample: the loose one with friction 0 until at rest", COMMON["prepare_max_duration_s"], 0.0)
-    text += discs_file(profile, f"{grain}_loose", grain != "Single")
+    text += discs_file(profile, loose_case or f"{grain}_loose", grain != "Single")
     text += floor_block(p, 0.0) + servo_platen(p, None)
     text += f"\n[stop]\nat_rest = true\nmin_time_s = {num(COMMON['dense_min_duration_s'])}\n"
     return name, text
 
 
-def shear_scene(profile, p, grain, state, bc, damage, velocity=None, suffix="", W0=None):
+def shear_scene(profile, p, grain, state, bc, damage, velocity=None, suffix="", W0=None, name=None, prep_case=None):
     v = velocity or COMMON["shear_velocity_m_s"]
-    name = f"{grain}_{state}_{bc}_{damage}{suffix}"
+    name = name or f"{grain}_{state}_{bc}_{damage}{suffix}"
     disp = p["shear_displacement_m"]
     what = (f"Interface shear, {state} sample, {'constant normal stress' if bc == 'cs' else 'constant volume'}, "
-            f"{'damage W0 = 1e7 J/m^3' if damage == 'damage' else 'no damage'}: the floor moves {disp * 1e3:g} mm at {v:g} m/s.")
+            f"{('damage W0 = ' + ('1e7' if W0 is None else f'{W0:.0e}') + ' J/m^3') if damage == 'damage' else 'no damage'}: the floor moves {disp * 1e3:g} mm at {v:g} m/s.")
     text = header(profile, name, what)
     text += blocks_common(p, name, what, disp / v, PAPER["friction"], COMMON["shear_dt_fraction"])
-    text += discs_file(profile, f"{grain}_{state}", grain != "Single")
+    text += discs_file(profile, prep_case or f"{grain}_{state}", grain != "Single", SHEAR_DISCS_FILE_KEYS)
     text += floor_block(p, v)
     text += """
 # the top boundary; the discs touching it when shearing starts are glued to it (paper section IV)
@@ -221,7 +258,7 @@ normal = [0.0, -1.0]
 glue = "touching"
 """
     if bc == "cs":
-        text += f"""# constant normal stress: a dead load of {platen_force(p):.4g} N on a platen of the sample's mass
+        text += f"""# constant normal stress: a dead load of {platen_force(p):.4g} N ({load_per_width(p):.4g} N/m of width) on a platen of the sample's mass
 # (Newton: M a = F_load - F_discs, so the mean force in steady shear is the load)
 motion = "load"
 load_N = [0.0, {num(-platen_force(p))}]
@@ -246,7 +283,7 @@ def w0_scenes(profile):
     for bc in ("cs", "cv"):
         for w0 in W0_SWEEP:
             name, text = shear_scene(profile, p, "C5A", "dense", bc, "damage", W0=w0, suffix=f"_W0_{w0:.0e}".replace("+0", ""))
-            scenes.append((name, text.replace("damage W0 = 1e7 J/m^3", f"damage W0 = {w0:.0e} J/m^3")))
+            scenes.append((name, text))
     return scenes
 
 
