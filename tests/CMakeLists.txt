@@ -61,3 +61,9 @@ endforeach()
 # The committed shear-test scenes are what validation/shear/make_scenes.py writes (edit the script).
 add_test(NAME scenes.shear_up_to_date COMMAND python3 ${PROJECT_SOURCE_DIR}/validation/shear/make_scenes.py --check)
 set_tests_properties(scenes.shear_up_to_date PROPERTIES LABELS "fast" TIMEOUT 60)
+
+# The paper's claims as honest metrics (validation/shear/paper_comparisons.py) on synthetic runs.
+add_test(NAME shear.paper_comparisons
+         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/shear -p "test_*.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(shear.paper_comparisons PROPERTIES LABELS "report;fast" TIMEOUT 120)

@@ -362,9 +362,11 @@ def section_text(profile, runs):
 
 PAPER_TEXT = (
     "Every quantitative claim of the paper (reference_data/paper_claims.csv: the sentence, the metric, the band and why the band "
-    "is that wide) measured on this campaign's runs (validation/shear/paper_comparisons.py defines each metric). Inside the band: "
-    "pass; outside: 'differs from the paper', a finding about the model and its choices (size scale, damping, velocity, sample size), "
-    "not a defect of the code. The paper's figures are not in the text we have, so no curve is compared point by point. "
+    "is that wide) measured on this campaign's runs (validation/shear/paper_comparisons.py defines each metric), with the number of "
+    "runs behind it. Inside the band: 'reproduced'; outside: 'differs', a finding about the model and its choices (size scale, damping, "
+    "velocity, sample size), not a defect of the code; 'not tested' when the runs cannot test the claim (a damage claim whose damage "
+    "runs broke nothing or equal their no-damage twins, a missing case). The CV/CS ratios are also given per initial state. "
+    "The paper's figures are not in the text we have, so no curve is compared point by point. "
     "The breakage-vs-work figure of the shear-test section is the analogue of the paper's Figures 4, 9 and 10.")
 
 
