@@ -7,6 +7,7 @@
 #                 into runs/NAME/ (locally on $(JOBS) cores, or on SLURM with the profile)
 #   make paper    the paper's case matrix (make campaign CAMPAIGN=paper)
 #   make trade-study   the speed/accuracy trade campaign and its report section (after make report)
+#   make study    the reproduction study campaign and its scorecard (reports/study/)
 #   make test-cluster   the campaign workflow on a throw-away single-node SLURM cluster (root)
 JOBS ?= $(shell nproc)
 BUILD ?= build
@@ -15,7 +16,7 @@ CAMPAIGN ?=
 PROFILE ?=
 SCENES ?= validation/shear/scenes
 
-.PHONY: all deps build report test bench bench-parts sanitize fuzz clean campaign test-cluster paper paper-report bless trade-study
+.PHONY: all deps build report test bench bench-parts sanitize fuzz clean campaign test-cluster paper paper-report bless trade-study study
 FUZZ_SECONDS ?= 60
 
 all: build
@@ -77,6 +78,15 @@ trade-study: build
 	  || echo "make trade-study: not every case completed (reports/latest/campaign_trade-study.log); the report says which"; \
 	  status=0; python3 validation/trade/trade_report.py --runs runs/trade-study --report reports/latest || status=$$?; \
 	  python3 reports/make_report.py reports/latest && exit $$status
+
+# the reproduction study (validation/study/make_study_scenes.py: about 3.7 CPU-hours, --cost), then its
+# scorecard and report reports/study/ (validation/study/study_report.py). The campaign's exit status is
+# not the verdict: a case that did not complete is named in the report and its claims are 'not tested'.
+study: build
+	@python3 validation/study/make_study_scenes.py --check
+	@SCENES=$(SCENES) bash workflow/run_campaign.sh study $(if $(PROFILE),--profile $(abspath $(PROFILE)),--cores $(JOBS)) \
+	  || echo "make study: not every case completed (runs/study/campaign_summary.md); the report says which"
+	@python3 validation/study/study_report.py --runs runs/study --report reports/study
 
 test-cluster: build
 	@bash scripts/install_deps.sh --cluster

@@ -67,3 +67,10 @@ add_test(NAME shear.paper_comparisons
          COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/shear -p "test_*.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(shear.paper_comparisons PROPERTIES LABELS "report;fast" TIMEOUT 120)
+
+# The reproduction study (validation/study/): scenes current, the scorecard rule, the toy campaign end to end.
+add_test(NAME study.machinery
+         COMMAND ${CMAKE_COMMAND} -E env DEM2D=$<TARGET_FILE:dem2d>
+                 python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/study -p "test_*.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(study.machinery PROPERTIES LABELS "report;study" TIMEOUT 600)

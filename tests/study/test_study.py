@@ -1,0 +1,129 @@
+"""The reproduction study's machinery (validation/study/): its scenes, its scorecard rule, and the
+whole chain on a toy campaign (scenes -> dem2d runs -> scorecard.csv and index.html).
+The end-to-end test needs the solver: environment DEM2D (CTest passes it); skipped without it."""
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "validation" / "study"))
+sys.path.insert(0, str(REPO / "validation" / "shear"))
+import make_study_scenes as mss  # noqa: E402
+import paper_comparisons as pc  # noqa: E402
+import study_cases  # noqa: E402
+import study_report as sr  # noqa: E402
+
+CLAIMS = pc.load_claims()
+
+
+class Scenes(unittest.TestCase):
+    def test_committed_scenes_are_what_the_generator_writes(self):
+        run = subprocess.run([sys.executable, str(REPO / "validation/study/make_study_scenes.py"), "--check"], capture_output=True, text=True)
+        self.assertEqual(run.returncode, 0, run.stderr)
+
+    def test_every_scene_states_its_factors_and_configurations(self):
+        texts = mss.generate("study")
+        seen = {}
+        for name, text in texts.items():
+            meta = study_cases.parse_meta(text)
+            for key in ("kind", "role", "seed", "size_scale", "grains_per_15mm", "load_N_per_m", "preparation", "configuration"):
+                self.assertIn(key, meta, name)
+            self.assertEqual(meta["role"].endswith("_damage"), "W0_J_m3" in meta, name)
+            for config, levels in meta["configuration"].items():
+                for key in ("size_scale", "grains_per_15mm", "load_N_per_m", "preparation"):
+                    self.assertEqual(levels[key], meta[key], f"{name}: {config}.{key}")
+                if "W0_J_m3" in meta:
+                    self.assertEqual(levels["W0_J_m3"], meta["W0_J_m3"], name)
+                seen.setdefault(config, set()).add(meta["seed"])
+        # each configuration at >= 3 seeds; a no-damage run of the base serves the W0 configurations too
+        self.assertTrue(all(len(s) >= 3 for s in seen.values()), seen)
+        shared = study_cases.parse_meta(texts["base_s1001_C3_dense_cs_nodamage"])["configuration"]
+        self.assertEqual(set(shared), {"base", "W0_5e6", "W0_2p5e6"})
+
+    def test_tooth_period_is_3D_at_both_scales(self):
+        for scale, period in ((2.0, 1.8e-3), (1.0, 0.9e-3)):
+            p = mss.profile(mss.DESIGNS["study"], mss.config_factors(mss.DESIGNS["study"], {"size_scale": scale}))
+            self.assertAlmostEqual(mss.ms.tooth_period(p), period, delta=1e-12)
+
+
+def metric(value, untested=""):
+    return pc.Metric("x", "damage_shear_drop", value, 2, "", untested)
+
+
+class Scorecard(unittest.TestCase):
+    claim = CLAIMS["damage_shear_drop"]   # band [0.7, 0.99]
+    seeds = [1, 2, 3]
+
+    def verdict(self, values):
+        return sr.score(dict(zip(self.seeds, values)), self.seeds, self.claim)["verdict"]
+
+    def test_reproduced_only_when_every_seed_is_inside(self):
+        self.assertEqual(self.verdict([metric(0.8), metric(0.9), metric(0.95)]), "reproduced")
+        self.assertEqual(self.verdict([metric(0.8), metric(0.9), metric(1.01)]), "differs")
+        self.assertEqual(self.verdict([metric(0.8), metric(0.9), metric(None, "broke nothing")]), "not tested")
+        self.assertEqual(self.verdict([metric(0.8), metric(1.2), metric(None, "broke nothing")]), "differs")
+        self.assertEqual(sr.score({1: metric(0.8), 2: metric(0.9)}, self.seeds, self.claim)["verdict"], "not tested")
+
+    def test_the_seed_range(self):
+        row = sr.score({1: metric(0.8), 2: metric(0.9), 3: metric(0.75)}, self.seeds, self.claim)
+        self.assertEqual((row["seeds"], row["low"], row["high"]), (3, 0.75, 0.9))
+        self.assertAlmostEqual(row["mean"], 0.8166666666666667)
+
+    def test_a_sign_claim_holds_for_every_seed(self):
+        claim = CLAIMS["angular_breaks_more"]
+        self.assertEqual(sr.score({1: metric(0.01), 2: metric(0.02), 3: metric(0.0)}, self.seeds, claim)["verdict"], "reproduced")
+        self.assertEqual(sr.score({1: metric(0.01), 2: metric(-0.001), 3: metric(0.03)}, self.seeds, claim)["verdict"], "differs")
+
+
+@unittest.skipUnless(os.environ.get("DEM2D"), "DEM2D (the solver binary) not given")
+class ToyCampaign(unittest.TestCase):
+    def test_scenes_runs_scorecard_report(self):
+        design = mss.DESIGNS["toy"]
+        with tempfile.TemporaryDirectory() as tmp:
+            tree = Path(tmp)
+            scenes = tree / "validation" / "shear" / "scenes" / design["campaign"]
+            self.assertEqual(mss.write(mss.generate("toy"), scenes, False), 0)
+            metas = {p.stem: study_cases.read_meta(p) for p in scenes.glob("*.toml")}
+            stage = lambda m: 0 if m["role"].endswith("_loose") else 1 if m["role"].endswith("_dense") else 2  # noqa: E731
+
+            def run(name):
+                out = subprocess.run([os.environ["DEM2D"], "run", str(scenes.relative_to(tree) / f"{name}.toml"), "--out",
+                                      f"runs/{design['campaign']}/{name}", "--quiet"], cwd=tree, capture_output=True, text=True)
+                return name, out.returncode, out.stderr
+
+            for k in range(3):   # preparations (loose, then dense), then the shear runs: as the workflow orders them
+                with ThreadPoolExecutor(2) as pool:
+                    for name, rc, err in pool.map(run, sorted(n for n, m in metas.items() if stage(m) == k)):
+                        self.assertEqual(rc, 0, f"{name}: {err}")
+            report = tree / "report"
+            out = subprocess.run([sys.executable, str(REPO / "validation/study/study_report.py"), "--runs", str(tree / "runs" / design["campaign"]),
+                                  "--report", str(report), "--scenes", str(scenes)], capture_output=True, text=True)
+            self.assertEqual(out.returncode, 0, out.stderr)
+            with open(report / "scorecard.csv") as f:
+                rows = list(csv.reader(f))
+            self.assertEqual(rows[0], ["claim", "configuration", "seeds", "mean", "low", "high", "band_low", "band_high", "verdict"])
+            configs = {c for c, _, _ in design["configurations"]}
+            for claim in CLAIMS:
+                self.assertEqual({r[1] for r in rows[1:] if r[0] == claim}, configs, claim)
+            self.assertTrue(all(r[8] in pc.VERDICTS for r in rows[1:]))
+            self.assertTrue(all(int(r[2]) <= len(design["seeds"]) for r in rows[1:]))
+            # the W0 variant runs no C4 or C5A: the angularity claim is not tested there; the base does test it
+            by = {(r[0], r[1]): r for r in rows[1:]}
+            self.assertEqual(by[("angular_breaks_more", "W0_1e5")][8], "not tested")
+            self.assertEqual(by[("W0_match", "base")][8], "not tested")
+            self.assertEqual(by[("breakage_monotone", "base")][8], "reproduced")
+            page = (report / "index.html").read_text()
+            self.assertLess(page.index("<h2>Scorecard</h2>"), page.index("<table>"))
+            self.assertLess(page.index("<table>"), page.index("The paper's figures"))
+            self.assertIn("What each factor does", page)
+            for fig in ("fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10"):
+                self.assertGreater((report / "figures" / f"{fig}.png").stat().st_size, 0, fig)
+
+
+if __name__ == "__main__":
+    unittest.main()

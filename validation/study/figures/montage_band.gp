@@ -1,0 +1,26 @@
+# Interface shear montage (paper Figures 5-8) with the band over the sample seeds
+# (validation/study/study_report.py writes <role>_shear.csv, <role>_third.csv: x, mean, min, max;
+# <role>_layers.csv: layer height, dx mean/min/max, rotation mean/min/max).
+set datafile separator ','
+series = system("cat ".datadir."/series.txt")
+mode = system("cat ".datadir."/mode.txt")
+grain(s) = s[1:strstrt(s, "_") - 1]
+dense(s) = strstrt(s, "dense") > 0
+colour(s) = grain(s) eq "C3" ? 1 : grain(s) eq "C4" ? 3 : grain(s) eq "C5A" ? 2 : 5
+set style fill transparent solid 0.2 noborder
+set multiplot layout 2,2
+set key top left font ",8" samplen 2
+set xlabel "shear displacement [mm]"
+set ylabel "shear force [N]"
+plot for [s in series] datadir.'/'.s.'_shear.csv' using 1:3:4 with filledcurves lc colour(s) notitle, \
+     for [s in series] datadir.'/'.s.'_shear.csv' using 1:2 with lines lc colour(s) dt 2-dense(s) title s noenhanced
+set ylabel ((mode eq "cs") ? "dilation of the top [mm]" : "normal force on the surface [N]")
+set key off
+plot for [s in series] datadir.'/'.s.'_third.csv' using 1:3:4 with filledcurves lc colour(s) notitle, \
+     for [s in series] datadir.'/'.s.'_third.csv' using 1:2 with lines lc colour(s) dt 2-dense(s) notitle
+set xlabel "mean horizontal displacement in the layer [mm]"
+set ylabel "layer height [mm]"
+plot for [s in series] datadir.'/'.s.'_layers.csv' using 2:1:3:4 with xerrorlines lc colour(s) dt 2-dense(s) pt 7 ps 0.5 notitle
+set xlabel "mean rotation in the layer [rad]"
+plot for [s in series] datadir.'/'.s.'_layers.csv' using 5:1:6:7 with xerrorlines lc colour(s) dt 2-dense(s) pt 7 ps 0.5 notitle
+unset multiplot
