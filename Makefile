@@ -66,13 +66,16 @@ bless: build
 	@if [ -d runs/quick ]; then python3 validation/shear/golden.py --bless --runs runs/quick --profile quick; \
 	  else echo "bless: no runs/quick (make report first) -- the quick-campaign metrics were not blessed"; fi
 
-# the trade-study campaign (validation/trade/make_trade_scenes.py), then its section "Speed and accuracy"
-# in reports/latest (which make report writes first). The campaign's exit status is not the verdict:
-# a blow-up at a step above the documented range is one of the study's outcomes; trade_report.py's
-# checks decide (exit 3 when one failed).
+# the trade-study campaign (validation/trade/make_trade_scenes.py: paired seed ensembles, about 1.1
+# CPU-hours estimated, printed first), then its section "Speed and accuracy" in reports/latest (which
+# make report writes first): trade/ensembles.csv, the figures and the presets derived from the
+# ensembles. The campaign's exit status is not the verdict: a blow-up at a step above the documented
+# range is one of the study's outcomes; trade_report.py's checks decide (exit 3 when one failed, e.g.
+# when solver/scene/step_presets.hpp disagrees with the derived presets, which it prints).
 trade-study: build
 	@test -f reports/latest/results.json || { echo "make trade-study: no reports/latest/results.json: run make report first"; exit 2; }
 	@python3 validation/trade/make_trade_scenes.py --check
+	@python3 validation/trade/make_trade_scenes.py --cost
 	@SCENES=$(SCENES) bash workflow/run_campaign.sh trade-study --cores $(JOBS) > reports/latest/campaign_trade-study.log 2>&1 \
 	  || echo "make trade-study: not every case completed (reports/latest/campaign_trade-study.log); the report says which"; \
 	  status=0; python3 validation/trade/trade_report.py --runs runs/trade-study --report reports/latest || status=$$?; \

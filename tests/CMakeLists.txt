@@ -22,6 +22,11 @@ add_test(NAME trade.scenes_and_measures
          COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/trade -p "test_*.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(trade.scenes_and_measures PROPERTIES LABELS "report;fast" TIMEOUT 300)
+# the trade study end to end on a toy campaign (seconds of CPU): runs, ensembles.csv, presets, figures
+add_test(NAME trade.toy_campaign
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/trade/toy_campaign.py $<TARGET_FILE:dem2d>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(trade.toy_campaign PROPERTIES LABELS "report" TIMEOUT 600)
 
 # Command-line behaviour: exit codes and outputs (tests/cli/*.sh, each: SCRIPT DEM2D SOURCE_DIR).
 file(GLOB DEM2D_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)

@@ -3,53 +3,110 @@
 
     python3 validation/trade/make_trade_scenes.py            rewrite validation/shear/scenes/trade-study/
     python3 validation/trade/make_trade_scenes.py --check    exit 1 if a committed scene differs
+    python3 validation/trade/make_trade_scenes.py --cost     the campaign's estimated CPU time
 
-One-knob-at-a-time variants of the quick profile's C5A dense constant-stress shear case
-(validation/shear/make_scenes.py, profile `quick`): every variant is the centre case with one knob
-changed. The centre: step 0.1 dt_crit (preset "balanced"), shear velocity 0.1 m/s, density 2650
-kg/m^3, 80 grains in 6 mm, sample seed 19, declustering "table" on the damage case. Knobs:
+Paired seed ensembles of one-knob-at-a-time variants of the quick profile's C5A dense shear cases
+(validation/shear/make_scenes.py, profile `quick`). Every knob setting runs on the same 10 seeds
+(STUDY.seeds; 10, not 5: with 5 the 95 % interval of a paired shift is 1.24 sd of the differences
+wide on each side, with 10 it is 0.72, so a chaotic measure can pass the verdict's 0.5 seed spread);
+seed k of every setting starts from the same prepared sample prep_n80_s<k>_dense (paired), except the
+number of grains, which makes another sample (unpaired: its seeds are independent draws).
 
-    dt        step as a fraction of dt_crit, 0.02 .. 0.8 (beyond the stable range too: a blow-up,
-              exit 3, is an outcome that the report states); the preset values use [time] preset
-    velocity  shear velocity for an inertial number I = 1e-5 .. 1e-2 (see inertial_number)
-    mass      density scaled by 1 .. 100, gravity divided by the same factor (the weight is
-              unchanged: mass scaling changes inertia only); the platen's mass is scaled with it
-    grains    40, 80, 160 grains, width scaled by sqrt(N / 80) so that the bed keeps its shape
-              (height / width); the load is scaled with the width (same normal stress)
-    seed      the centre case on samples of other seeds: the run-to-run spread
-    declustering  "rigidity" instead of "table" (damage case)
+Families (the case a knob is varied on):
+    cs     constant stress, no damage: knobs dt, velocity, mass, grains
+    cv     constant volume, damage W0 = 1e7 J/m^3 (the quick profile's case; the constant-stress
+           damage case breaks nothing, B = 1; this one breaks from about 0.6 mm of the 2 mm of shear
+           on, measured: 82 discs, final B 1.105, seed 19 at dt 0.1): knobs dt, declustering
+    short120, short1200   the cs centre for 120 (1200) x dt_crit only, at steps dt_s that divide that
+           time exactly: the distance between the final states of two steps is the step's own error.
+           Measured on seed 19 (main at 2e4a154): after 120 dt_crit it grows with the step, 4.2e-8,
+           1.2e-7, 2.8e-7, 4.6e-7, 6.6e-7 grain diameters at 0.05 .. 0.4 against 0.02 (order ~1.2);
+           after 1200 dt_crit the chaos has taken over (3.6e-6, 5.0e-6, 6.9e-5, 3.9e-5, 3.8e-5) (knob dt)
+Knobs (the reference setting first, the centre of the others marked *):
+    dt            step / dt_crit: 0.02, 0.05, 0.1*, 0.2, 0.3, 0.4 (0.4 is about the stability limit
+                  of a dense bonded packing, docs/scene_reference.md "Time step")
+    velocity      shear velocity / 0.1 m/s: 0.25, 0.5, 1*, 2, 4 (inertial number ~1e-4 at 1)
+    mass          density x 1*, 3, 10, 30, 100, gravity / the factor (the weight unchanged: inertia only;
+                  the platen's mass scaled too)
+    grains        160, 80*, 40 grains, width x sqrt(N / 80) (the bed keeps its shape, the load its stress)
+    declustering  "table"*, "rigidity"
+Revised from the one-run-per-setting study: dt 0.6 and 0.8 are gone (above the dense packing's
+stability limit they blow up, so they have no ensemble); the velocity is a factor of the centre's, so
+the centre run is shared, and the slowest is 1/4 (I = 1e-5, 1/10, would cost 10x the centre per seed);
+the seed is no knob any more (every setting has its seeds). The step of a preset of
+solver/scene/step_presets.hpp is not written as `preset = ...`: the study measures the fractions,
+trade_presets.py derives the presets from the results.
 
-The study's own preparations (loose, then dense) are in the campaign, one per (grains, seed), named
-prep_n<N>_s<seed>_loose/_dense. Scene texts come from make_scenes.py's functions; what a variant
-changes is substituted in the text (`swap` insists that the original occurs exactly once).
+Each scene's factors are in its own metadata, a comment line `# trade-study factors: {json}`
+(FACTORS_TAG): family, seed, sample (the prepared sample it starts from: equal samples = paired),
+the knob values and the knobs it is a setting of (`member_of`; the centre is a setting of every knob
+of its family). trade_cases.py reads them from there, never from a file name.
 Standard library only.
 """
 
 import argparse
+import json
 import math
 import sys
+from dataclasses import dataclass, field
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+REPO = HERE.parents[1]
 sys.path.insert(0, str(HERE.parent / "shear"))
+sys.path.insert(0, str(REPO / "workflow"))
+import costs as wcosts  # noqa: E402
 import make_scenes as ms  # noqa: E402
 
-CAMPAIGN = "trade-study"
-FOLDER = ms.SCENES / CAMPAIGN
+FACTORS_TAG = "# trade-study factors: "
 GRAIN = "C5A"
-BASE = ms.PROFILES["quick"]
-CENTRE = {"dt": 0.1, "velocity": ms.COMMON["shear_velocity_m_s"], "mass": 1.0, "grains": 80,
-          "seed": ms.SEEDS[GRAIN], "declustering": "table"}
-# the step presets of solver/scene/step_presets.hpp (the report checks that a preset scene ran at
-# this fraction, so a change on one side only is caught)
-PRESETS = {"fast": 0.2, "balanced": 0.1, "reference": 0.05}
+CENTRE = {"dt": 0.1, "velocity": 1.0, "mass": 1.0, "grains": 80, "declustering": "table"}
+# dt_crit of the quick C5A shear scenes, `dem2d check validation/shear/scenes/quick/C5A_dense_cv_damage.toml`
+# (2.42558e-07 s, the lightest disc's contact; main at 2e4a154). Only the short runs use it, to give
+# steps dt_s that divide their duration; their dt / dt_crit is read back from summary.json.
+DT_CRIT_S = 2.42558e-07
 
-DT_FRACTIONS = [0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.6, 0.8]
-DT_FRACTIONS_DAMAGE = [0.02, 0.05, 0.1, 0.2, 0.4]
-INERTIAL_NUMBERS = [1e-5, 1e-4, 1e-3, 3e-3, 1e-2]
-MASS_FACTORS = [3.0, 10.0, 30.0, 100.0]
-GRAIN_COUNTS = [40, 160]
-SEEDS = [29, 31]
+
+@dataclass
+class Design:
+    """What a trade-study campaign runs: its seeds, knobs (settings, the reference first), families."""
+    campaign: str
+    seeds: list
+    knobs: dict
+    family_knobs: dict
+    base: dict                       # the profile of the centre (make_scenes.PROFILES entry)
+    short_dt_crit: dict = field(default_factory=dict)   # short family: its duration in dt_crit
+    centre: dict = field(default_factory=lambda: dict(CENTRE))
+
+    @property
+    def folder(self):
+        return ms.SCENES / self.campaign
+
+
+STUDY = Design(
+    campaign="trade-study",
+    seeds=[19, 29, 31, 37, 41, 43, 47, 53, 59, 61],
+    knobs={"dt": [0.02, 0.05, 0.1, 0.2, 0.3, 0.4], "velocity": [0.25, 0.5, 1.0, 2.0, 4.0],
+           "mass": [1.0, 3.0, 10.0, 30.0, 100.0], "grains": [160, 80, 40], "declustering": ["table", "rigidity"]},
+    family_knobs={"cs": ["dt", "velocity", "mass", "grains"], "cv": ["dt", "declustering"],
+                  "short120": ["dt"], "short1200": ["dt"]},
+    base=ms.PROFILES["quick"],
+    short_dt_crit={"short120": 120, "short1200": 1200},  # divisible by 1 / every dt fraction
+)
+# the end-to-end test's campaign (tests/trade/test_trade_toy.py): seconds of CPU in all
+TOY = Design(
+    campaign="trade-toy", seeds=[3, 5, 7], knobs={"dt": [0.05, 0.1, 0.2], "grains": [16, 8]},
+    family_knobs={"cs": ["dt", "grains"], "short120": ["dt"]},
+    base={"width_m": 0.003, "grains": 8, "teeth": 3, "shear_displacement_m": 5e-5, "region_top_m": 0.006},
+    short_dt_crit={"short120": 120}, centre=dict(CENTRE, grains=8),
+)
+
+
+def profile_for(grains, base=STUDY.base):
+    """The base profile with `grains` grains; width, teeth and sample region scaled by sqrt(N / N_base)."""
+    s = math.sqrt(grains / base["grains"])
+    return {"width_m": base["width_m"] * s, "grains": grains, "teeth": round(base["teeth"] * s),
+            "shear_displacement_m": base["shear_displacement_m"], "region_top_m": base["region_top_m"] * s}
 
 
 def grain_diameter():
@@ -59,8 +116,7 @@ def grain_diameter():
 
 
 def nominal_height(p):
-    """Bed height before measuring: the paper's 15 mm for 500 grains in 15 mm, scaled by grains / width
-    (as in the shear report's height check). The report recomputes I from the measured height."""
+    """Bed height before measuring: the paper's 15 mm for 500 grains in 15 mm, scaled by grains / width."""
     return 0.015 * (p["grains"] / 500) * (0.015 / p["width_m"])
 
 
@@ -73,17 +129,8 @@ def inertial_number(velocity, height, d, stress, density):
     return velocity / height * d * math.sqrt(density / stress)
 
 
-def velocity_for(inertial):
-    p = BASE
-    unit = inertial_number(1.0, nominal_height(p), grain_diameter(), normal_stress(p), ms.COMMON["density_kg_m3"])
-    return inertial / unit
-
-
-def profile_for(grains):
-    """The quick profile with `grains` grains; width, teeth and sample region scaled by sqrt(N / 80)."""
-    s = math.sqrt(grains / BASE["grains"])
-    return {"width_m": BASE["width_m"] * s, "grains": grains, "teeth": round(BASE["teeth"] * s),
-            "shear_displacement_m": BASE["shear_displacement_m"], "region_top_m": BASE["region_top_m"] * s}
+def velocity_m_s(factor):
+    return ms.COMMON["shear_velocity_m_s"] * factor
 
 
 def swap(text, old, new):
@@ -92,116 +139,181 @@ def swap(text, old, new):
     return text.replace(old, new)
 
 
-def retitle(text, what):
+def retitle(text, design, what, factors=None):
     rest = text.split("\n", 1)[1]  # make_scenes' own first line names make_scenes
-    return (f"# dem2d scene, generated by validation/trade/make_trade_scenes.py (campaign {CAMPAIGN}) from "
-            f"make_scenes.py's quick profile; edit that script, not this file.\n# Trade study: {what}\n" + rest)
+    head = (f"# dem2d scene, generated by validation/trade/make_trade_scenes.py (campaign {design.campaign}) from "
+            f"make_scenes.py's quick profile; edit that script, not this file.\n# Trade study: {what}\n")
+    if factors is not None:
+        head += FACTORS_TAG + json.dumps(factors, sort_keys=True) + "\n"
+    return head + rest
 
 
 def prep_name(grains, seed, state):
     return f"prep_n{grains}_s{seed}_{state}"
 
 
-def point_at_prep(text, grains, seed, state_from, default_case):
+def point_at_prep(text, design, grains, seed, state_from, default_case):
     """Replaces the discs_file paths of make_scenes' own case with the study's preparation."""
-    return text.replace(f"/quick/{default_case}/", f"/{CAMPAIGN}/{prep_name(grains, seed, state_from)}/")
+    return text.replace(f"/quick/{default_case}/", f"/{design.campaign}/{prep_name(grains, seed, state_from)}/")
 
 
-def preparations(grains, seed):
-    p = profile_for(grains)
+def preparations(design, grains, seed):
+    p = profile_for(grains, design.base)
     _, loose = ms.loose_scene("quick", p, GRAIN)
     loose = swap(loose, f"seed = {ms.SEEDS[GRAIN]}\n", f"seed = {seed}\n")
     loose = swap(loose, f'name = "{GRAIN}_loose"', f'name = "{prep_name(grains, seed, "loose")}"')
     _, dense = ms.dense_scene("quick", p, GRAIN)
-    dense = point_at_prep(dense, grains, seed, "loose", f"{GRAIN}_loose")
+    dense = point_at_prep(dense, design, grains, seed, "loose", f"{GRAIN}_loose")
     dense = swap(dense, f'name = "{GRAIN}_dense"', f'name = "{prep_name(grains, seed, "dense")}"')
     what = f"preparation of {grains} {GRAIN} grains, seed {seed}"
-    return [(prep_name(grains, seed, "loose"), retitle(loose, what + ", loose")),
-            (prep_name(grains, seed, "dense"), retitle(dense, what + ", dense"))]
-
-
-def step_line(dt):
-    preset = next((n for n, f in PRESETS.items() if f == dt), None)
-    return f'preset = "{preset}"  # dt_fraction {dt}' if preset else f"dt_fraction = {dt}"
-
-
-def shear_variant(name, damage=False, **knobs):
-    """The centre case with the given knobs changed (keys of CENTRE)."""
-    k = dict(CENTRE, **knobs)
-    p = profile_for(k["grains"])
-    _, text = ms.shear_scene("quick", p, GRAIN, "dense", "cs", "damage" if damage else "nodamage", k["velocity"])
-    text = point_at_prep(text, k["grains"], k["seed"], "dense", f"{GRAIN}_dense")
-    text = swap(text, f"dt_fraction = {ms.COMMON['shear_dt_fraction']}\n", step_line(k["dt"]) + "\n")
-    text = swap(text, f'name = "{GRAIN}_dense_cs_{"damage" if damage else "nodamage"}"', f'name = "{name}"')
-    if k["mass"] != 1.0:
-        m = k["mass"]
-        text = swap(text, f"density_kg_m3 = {ms.COMMON['density_kg_m3']}\n",
-                    f"density_kg_m3 = {ms.COMMON['density_kg_m3'] * m}  # mass scaling x {m:g}\n")
-        text = swap(text, f"gravity_m_s2 = [0.0, {ms.COMMON['gravity_m_s2']}]",
-                    f"gravity_m_s2 = [0.0, {ms.num(ms.COMMON['gravity_m_s2'] / m)}]  # the weight unchanged")
-        text = swap(text, f"mass_kg = {ms.num(ms.sample_mass(p))}\n", f"mass_kg = {ms.num(ms.sample_mass(p) * m)}\n")
-    if k["declustering"] != "table":
-        text = swap(text, 'declustering = "table"', f'declustering = "{k["declustering"]}"')
-    changed = ", ".join(f"{key} {v:g}" if isinstance(v, float) else f"{key} {v}" for key, v in knobs.items()) or "none (the centre)"
-    return retitle(text, f"C5A dense constant stress, {'damage' if damage else 'no damage'}; knobs changed: {changed}")
+    return [(prep_name(grains, seed, "loose"), retitle(loose, design, what + ", loose")),
+            (prep_name(grains, seed, "dense"), retitle(dense, design, what + ", dense"))]
 
 
 def fmt(v):
     return f"{v:g}".replace(".", "p")
 
 
-def variants():
-    """(name, knob, value, damage) of every shear case; the centre is listed under each knob."""
-    rows = [("centre", "centre", None, False), ("centre_damage", "centre", None, True)]
-    for dt in DT_FRACTIONS:
-        rows.append(("centre" if dt == CENTRE["dt"] else f"dt_{fmt(dt)}", "dt", dt, False))
-    for dt in DT_FRACTIONS_DAMAGE:
-        rows.append(("centre_damage" if dt == CENTRE["dt"] else f"dt_{fmt(dt)}_damage", "dt", dt, True))
-    for i in INERTIAL_NUMBERS:
-        rows.append((f"velocity_I{i:.0e}", "velocity", velocity_for(i), False))
-    rows.append(("centre", "velocity", CENTRE["velocity"], False))
-    for m in MASS_FACTORS + [1.0]:
-        rows.append(("centre" if m == 1.0 else f"mass_{fmt(m)}", "mass", m, False))
-    for n in GRAIN_COUNTS + [CENTRE["grains"]]:
-        rows.append(("centre" if n == CENTRE["grains"] else f"grains_{n}", "grains", n, False))
-    for s in SEEDS + [CENTRE["seed"]]:
-        rows.append(("centre" if s == CENTRE["seed"] else f"seed_{s}", "seed", s, False))
-        rows.append(("centre_damage" if s == CENTRE["seed"] else f"seed_{s}_damage", "seed", s, True))
-    rows.append(("declustering_rigidity", "declustering", "rigidity", True))
-    rows.append(("centre_damage", "declustering", "table", True))
-    return rows
+def case_name(design, family, knobs, seed):
+    changed = [f"{k}{fmt(v) if isinstance(v, float) else v}" for k, v in knobs.items() if v != design.centre[k]]
+    return f"{family}_{'_'.join(changed) or 'centre'}_s{seed}"
 
 
-def scenes():
+def shear_text(design, family, knobs, seed, name, member_of):
+    p = profile_for(knobs["grains"], design.base)
+    bc, damage = ("cv", "damage") if family == "cv" else ("cs", "nodamage")
+    _, text = ms.shear_scene("quick", p, GRAIN, "dense", bc, damage, velocity_m_s(knobs["velocity"]))
+    text = point_at_prep(text, design, knobs["grains"], seed, "dense", f"{GRAIN}_dense")
+    text = swap(text, f'name = "{GRAIN}_dense_{bc}_{damage}"', f'name = "{name}"')
+    old_dt = f"dt_fraction = {ms.COMMON['shear_dt_fraction']}\n"
+    short = design.short_dt_crit.get(family)
+    if short:
+        n = round(short / knobs["dt"])
+        dt_s = short * DT_CRIT_S / n
+        old_duration = next(line for line in text.splitlines() if line.startswith("duration_s = ")) + "\n"
+        # n - 0.5 steps of duration: ceil gives n steps whatever the rounding of the quotient
+        text = swap(text, old_dt + old_duration, f"dt_s = {ms.num(dt_s)}  # {n} steps\nduration_s = {ms.num((n - 0.5) * dt_s)}\n")
+        text = swap(text, next(line for line in text.splitlines() if line.startswith("state_times_s")), "state_times_s = []")
+    else:
+        text = swap(text, old_dt, f"dt_fraction = {knobs['dt']}\n")
+    if knobs["mass"] != 1.0:
+        m = knobs["mass"]
+        text = swap(text, f"density_kg_m3 = {ms.COMMON['density_kg_m3']}\n",
+                    f"density_kg_m3 = {ms.COMMON['density_kg_m3'] * m}  # mass scaling x {m:g}\n")
+        text = swap(text, f"gravity_m_s2 = [0.0, {ms.COMMON['gravity_m_s2']}]",
+                    f"gravity_m_s2 = [0.0, {ms.num(ms.COMMON['gravity_m_s2'] / m)}]  # the weight unchanged")
+        text = swap(text, f"mass_kg = {ms.num(ms.sample_mass(p))}\n", f"mass_kg = {ms.num(ms.sample_mass(p) * m)}\n")
+    if knobs["declustering"] != "table":
+        text = swap(text, 'declustering = "table"', f'declustering = "{knobs["declustering"]}"')
+    factors = {"family": family, "bc": bc, "damage": damage == "damage", "duration_dt_crit": short,
+               "seed": seed, "sample": prep_name(knobs["grains"], seed, "dense"), "knobs": knobs,
+               "width_m": p["width_m"], "load_N": ms.platen_force(p),
+               "member_of": member_of, "reference": {k: design.knobs[k][0] for k in member_of}}
+    if short:
+        what = f"C5A dense constant stress, no damage, the first {short} dt_crit only"
+    else:
+        what = {"cs": "C5A dense constant stress, no damage", "cv": "C5A dense constant volume, damage W0 = 1e7 J/m^3"}[family]
+    changed = ", ".join(f"{k} {v:g}" if isinstance(v, float) else f"{k} {v}" for k, v in knobs.items() if v != design.centre[k])
+    return retitle(text, design, f"{what}; seed {seed}; knobs changed: {changed or 'none (the centre)'}", factors)
+
+
+def shear_cases(design=STUDY):
+    """{name: (family, knobs, seed, member_of)} of every shear case; the centre is one case per
+    (family, seed), a setting of each knob of its family."""
+    cases = {}
+    for family, knobs in design.family_knobs.items():
+        for seed in design.seeds:
+            for knob in knobs:
+                for value in design.knobs[knob]:
+                    k = dict(design.centre, **{knob: value})
+                    name = case_name(design, family, k, seed)
+                    cases.setdefault(name, (family, k, seed, []))[3].append(knob)
+    return cases
+
+
+def scenes(design=STUDY):
     out = {}
-    for n in sorted({CENTRE["grains"], *GRAIN_COUNTS}):
-        out.update(preparations(n, CENTRE["seed"]))
-    for s in SEEDS:
-        out.update(preparations(CENTRE["grains"], s))
-    for name, knob, value, damage in variants():
-        if name not in out:
-            out[name] = shear_variant(name, damage, **({} if knob == "centre" else {knob: value}))
+    grains = sorted({design.centre["grains"], *design.knobs.get("grains", [])})
+    for seed in design.seeds:
+        for n in grains:
+            out.update(preparations(design, n, seed))
+    for name, (family, knobs, seed, member_of) in shear_cases(design).items():
+        out[name] = shear_text(design, family, knobs, seed, name, member_of)
     return out
+
+
+def estimated_cpu_s(design=STUDY, table=None):
+    """{name: CPU s} from workflow/costs.json's quick cases, scaled by discs x steps: a shear case by
+    (grains / 80) x (duration / (dt x sqrt(mass))) against the quick case of its family at dt 0.1
+    (dt_crit ~ sqrt(m / k): mass scaling x m lengthens the step by sqrt(m)); a preparation by grains / 80
+    (it stops at rest, the steps are not known before)."""
+    table = table or wcosts.load()
+    quick = lambda case: wcosts.cost(table, "quick", case)["cpu_s"]  # noqa: E731
+    q = ms.PROFILES["quick"]
+    steps_quick = q["shear_displacement_m"] / ms.COMMON["shear_velocity_m_s"] / (ms.COMMON["shear_dt_fraction"] * DT_CRIT_S)
+    out = {}
+    for seed in design.seeds:
+        for n in sorted({design.centre["grains"], *design.knobs.get("grains", [])}):
+            for state in ("loose", "dense"):
+                out[prep_name(n, seed, state)] = quick(f"{GRAIN}_{state}") * n / q["grains"]
+    for name, (family, k, seed, _) in shear_cases(design).items():
+        ref = quick(f"{GRAIN}_dense_cv_damage" if family == "cv" else f"{GRAIN}_dense_cs_nodamage")
+        if family in design.short_dt_crit:
+            steps = round(design.short_dt_crit[family] / k["dt"])
+        else:
+            steps = design.base["shear_displacement_m"] / velocity_m_s(k["velocity"]) / (k["dt"] * DT_CRIT_S * math.sqrt(k["mass"]))
+        out[name] = ref * k["grains"] / q["grains"] * steps / steps_quick
+    return out
+
+
+def print_cost(design=STUDY):
+    est = estimated_cpu_s(design)
+    cases = shear_cases(design)
+    groups = {}
+    for name, cpu in est.items():
+        g = "preparations" if name.startswith("prep_") else f"{cases[name][0]}: {', '.join(cases[name][3])}"
+        groups[g] = groups.get(g, 0.0) + cpu
+    print(f"{design.campaign}: {len(est)} cases, {len(design.seeds)} seeds; estimated CPU time from workflow/costs.json "
+          "(quick C5A cases scaled by discs x steps):")
+    for g, cpu in sorted(groups.items(), key=lambda kv: -kv[1]):
+        print(f"  {g:40s} {cpu:8.0f} s")
+    total = sum(est.values())
+    print(f"  {'total':40s} {total:8.0f} s = {total / 3600:.2f} CPU-hours")
+
+
+def write(design, folder, check):
+    """Writes (or, with check, compares) the design's scenes in folder; returns the stale paths."""
+    folder = Path(folder)
+    wanted = scenes(design)
+    existing = {f.stem for f in folder.glob("*.toml")} if folder.exists() else set()
+    stale = [str(folder / f"{n}.toml") for n, t in wanted.items()
+             if not (folder / f"{n}.toml").exists() or (folder / f"{n}.toml").read_text() != t]
+    stale += [str(folder / f"{n}.toml") + " (not generated)" for n in existing - set(wanted)]
+    if not check:
+        folder.mkdir(parents=True, exist_ok=True)
+        for n, t in wanted.items():
+            (folder / f"{n}.toml").write_text(t)
+        for n in existing - set(wanted):
+            (folder / f"{n}.toml").unlink()
+    return stale
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--check", action="store_true", help="only compare with the committed scenes")
+    ap.add_argument("--cost", action="store_true", help="print the estimated CPU time of the campaign")
+    ap.add_argument("--toy", metavar="FOLDER", help="write the end-to-end test's tiny campaign into FOLDER instead")
     args = ap.parse_args()
-    wanted = scenes()
-    existing = {f.stem for f in FOLDER.glob("*.toml")} if FOLDER.exists() else set()
-    stale = [str(FOLDER / f"{n}.toml") for n, t in wanted.items()
-             if not (FOLDER / f"{n}.toml").exists() or (FOLDER / f"{n}.toml").read_text() != t]
-    stale += [str(FOLDER / f"{n}.toml") + " (not generated)" for n in existing - set(wanted)]
-    if args.check:
-        if stale:
-            print("scenes out of date with make_trade_scenes.py:\n  " + "\n  ".join(stale), file=sys.stderr)
-        return 1 if stale else 0
-    FOLDER.mkdir(parents=True, exist_ok=True)
-    for n, t in wanted.items():
-        (FOLDER / f"{n}.toml").write_text(t)
-    for n in existing - set(wanted):
-        (FOLDER / f"{n}.toml").unlink()
+    if args.cost:
+        print_cost()
+        return 0
+    if args.toy:
+        write(TOY, args.toy, False)
+        return 0
+    stale = write(STUDY, STUDY.folder, args.check)
+    if args.check and stale:
+        print(f"scenes out of date with make_trade_scenes.py ({len(stale)}):\n  " + "\n  ".join(stale[:20]), file=sys.stderr)
+        return 1
     return 0
 
 

@@ -1,5 +1,8 @@
-"""The cases of the trade-study campaign as the report reads them: status, cost, observables.
+"""The cases of a trade-study campaign as the statistics read them: factors, status, cost, measures.
 
+A case is a scene of the campaign folder with a `# trade-study factors: {json}` line
+(make_trade_scenes.FACTORS_TAG); its factors come from there, its outputs from RUNS/<scene stem>/
+(the workflow's folder of the case). Scenes without the line (the preparations) are not cases.
 Standard library only.
 """
 
@@ -9,66 +12,63 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "shear"))
-import make_scenes as ms  # noqa: E402
 import make_trade_scenes as mts  # noqa: E402
 import trade_metrics as tm  # noqa: E402
 from shear_metrics import Run  # noqa: E402
 
 
-class Case:
-    """One case of the campaign: its status and, when completed, its observables."""
+def read_factors(scene):
+    """The factors dict of a scene file, or None when it has no factors line."""
+    with open(scene, encoding="utf-8") as f:
+        for line in f:
+            if not line.startswith("#"):
+                return None
+            if line.startswith(mts.FACTORS_TAG):
+                return json.loads(line[len(mts.FACTORS_TAG):])
+    return None
 
-    def __init__(self, folder, name, knob, value, damage):
-        self.name, self.knob, self.value, self.damage = name, knob, value, damage
-        prov = json.loads((folder / "provenance.json").read_text()) if (folder / "provenance.json").exists() else {}
+
+class Case:
+    """One case: its factors and, when it completed, its measures (trade_metrics.observables)."""
+
+    def __init__(self, name, factors, folder):
+        self.name, self.folder, self.factors = name, Path(folder), factors
+        self.family, self.seed, self.sample = factors["family"], factors["seed"], factors["sample"]
+        self.knobs, self.member_of = factors["knobs"], factors["member_of"]
+        prov = self._json("provenance.json")
         self.status, self.reason = prov.get("status", "no result"), prov.get("reason", "")
-        self.summary = json.loads((folder / "summary.json").read_text()) if (folder / "summary.json").exists() else {}
-        self.run = Run(folder) if self.status == "completed" else None
-        # the knob values of this case: the centre with its own knob changed
-        self.knobs = dict(mts.CENTRE, **({knob: value} if knob in mts.CENTRE else {}))
-        self.obs = tm.observables(self.run, self.knobs["grains"]) if self.run else None
+        self.summary = self._json("summary.json")
+        self.completed = self.status == "completed"
+        self.obs = tm.observables(Run(self.folder), factors) if self.completed else {}
+
+    def _json(self, name):
+        path = self.folder / name
+        return json.loads(path.read_text()) if path.exists() else {}
 
     @property
     def cost(self):
+        """The solver's own CPU seconds of the run (summary.json cpu_s)."""
         return self.summary.get("cpu_s")
 
-    def inertial_number(self, runs_dir):
-        """I from the measured bed of the case's prepared sample."""
-        k = self.knobs
-        h, d = tm.bed(Path(runs_dir) / mts.prep_name(k["grains"], k["seed"], "dense"))
-        p = mts.profile_for(k["grains"])
-        return mts.inertial_number(k["velocity"], h, d, mts.normal_stress(p), ms.COMMON["density_kg_m3"] * k["mass"])
 
-
-def load_cases(runs_dir):
+def load_cases(scenes_dir, runs_dir):
+    """{name: Case} of every scene of the folder that has factors."""
     cases = {}
-    for name, knob, value, damage in mts.variants():
-        if name not in cases:  # the centre is listed under every knob; it is the knob "centre"
-            cases[name] = Case(Path(runs_dir) / name, name, knob, value, damage)
+    for scene in sorted(Path(scenes_dir).glob("*.toml")):
+        factors = read_factors(scene)
+        if factors is not None:
+            cases[scene.stem] = Case(scene.stem, factors, Path(runs_dir) / scene.stem)
     return cases
 
 
-def series(knob, damage):
-    """(value, case name) of one knob's variants, in the order of the value."""
-    rows = {(v, n) for n, k, v, d in mts.variants() if k == knob and d == damage}
-    return sorted(rows, key=lambda r: r[0])
-
-
-def fmt_changes(c):
-    return ", ".join(f"{m} {c[m]:.3g}" for m in tm.MEASURES if c.get(m) is not None)
-
-
-def seed_spread(cases, damage):
-    """Spread of the centre case over the sample seeds (trade_metrics.spread); None without them all."""
-    runs = [cases[n] for v, n in series("seed", damage)]
-    return tm.spread([r.obs for r in runs]) if all(r.obs for r in runs) else None
-
-
-def campaign_cost(runs_dir):
-    """Sum of CPU and wall seconds over every case of the campaign (preparations included)."""
+def campaign_cpu(runs_dir):
+    """(CPU s over all segments, summed wall s, number of cases) from every provenance.json of the
+    campaign's runs (preparations included): what the campaign measured itself."""
     cpu = wall = 0.0
+    n = 0
     for prov in Path(runs_dir).glob("*/provenance.json"):
         p = json.loads(prov.read_text())
-        cpu += p.get("cpu_s") or 0.0
-        wall += p.get("wall_s") or 0.0
-    return cpu, wall
+        cpu += p.get("cpu_s_all_segments") or p.get("cpu_s") or 0.0
+        wall += sum(s.get("wall_s", 0.0) for s in p.get("segments", [])) or p.get("wall_s") or 0.0
+        n += 1
+    return cpu, wall, n

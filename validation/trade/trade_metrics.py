@@ -1,82 +1,89 @@
-"""Accuracy measures of the trade study: one shear run against the reference setting of its knob.
+"""The measures of one trade-study run (a shear_metrics.Run), each a number of its own (not a change
+against another run: trade_ensembles.py takes the ensemble means and the shifts).
 
-Measures (each a change of the run against the reference run, so 0 = the same as the reference):
-  peak     relative change of the peak shear force over the load (the load scales with the width,
-           so runs of different widths compare by this ratio)
-  steady   relative change of the steady shear force (mean over the last 2/3 of the shear) over the load
-  profile  L2 (root mean square over the 10 layers) difference of the layers' final mean horizontal
-           displacement, over the shear displacement
-  breakage absolute change of the final breakage factor B (paper D50; damage cases only)
+Macroscopic (what a user reads off a shear test; chaotic: a change of step or velocity gives another
+realisation, so only their ensemble means can converge):
+  peak      peak shear force over the load
+  steady    steady shear force over the load (mean over the last 2/3 of the shear)
+  profile   mean over the 10 layers of the layers' final horizontal displacement over the shear
+            displacement (1: the bed moves with the floor; 0: with the top; the shear band's height)
+  dilation  final upward displacement of the top boundary over the mean grain size d (constant stress)
+  normal    steady normal force on the floor over the load (constant volume: the top is held)
+  B         final breakage factor (paper D50; damage cases)
+Deterministic (a clean order in the step):
+  energy_residual  largest |energy audit residual| of the run, relative to the input
+  divergence       (short runs) rms distance over the discs between the final positions of the run and
+                   of the reference step's run of the same seed, over d (trade_ensembles.py)
+The load is the platen force of the case's width (33.3 N per 15 mm, factor load_N), so runs of different widths compare.
 Standard library only.
 """
 
 import math
-import statistics
 import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "shear"))
-import make_scenes as ms  # noqa: E402
 import make_trade_scenes as mts  # noqa: E402
 from shear_metrics import read_csv, read_meta  # noqa: E402
 
-MEASURES = ["peak", "steady", "profile", "breakage"]
+MACROSCOPIC = ["peak", "steady", "profile", "dilation", "normal", "B"]
+DETERMINISTIC = ["energy_residual", "divergence"]
+TEXT = {"peak": "peak shear force / load", "steady": "steady shear force / load",
+        "profile": "mean layer displacement / shear displacement", "dilation": "final dilation / d",
+        "normal": "steady normal force / load", "B": "final breakage factor B",
+        "energy_residual": "largest |energy audit residual|", "divergence": "final position distance to the reference step / d"}
 
 
-def load_of(grains):
-    return ms.platen_force(mts.profile_for(grains))
+def kind(measure):
+    return "macroscopic" if measure in MACROSCOPIC else "deterministic"
 
 
-def observables(run, grains):
-    """The measured quantities of one completed shear run (a shear_metrics.Run)."""
-    load = load_of(grains)
-    obs = {"peak": run.peak_shear_force() / load, "steady": run.steady_mean(run.shear_force()) / load,
-           "shear_m": run.shear_displacement()[-1],
-           "layers_dx": [row["mean_dx_m"] for row in run.layers],
-           # not a change against a reference: the run's own energy audit, which the step does change
-           "energy_residual": run.max_abs_energy_residual()}
-    if run.has("breakage_factor_paper_d50") and run.name.endswith("damage"):
-        obs["breakage"] = run.column("breakage_factor_paper_d50")[-1]
+def observables(run, factors):
+    """{measure: value} of one completed run, by its scene's factors (make_trade_scenes.shear_text)."""
+    obs = {"energy_residual": run.max_abs_energy_residual()} if run.has("energy_residual_rel") else {}
+    if factors.get("duration_dt_crit"):
+        return obs  # a short run: only its divergence (against another run) and its energy audit
+    load, d = factors["load_N"], mts.grain_diameter()
+    obs["peak"] = run.peak_shear_force() / load
+    obs["steady"] = run.steady_mean(run.shear_force()) / load
+    if run.layers:
+        obs["profile"] = sum(row["mean_dx_m"] for row in run.layers) / len(run.layers) / run.shear_displacement()[-1]
+    if factors["bc"] == "cs":
+        obs["dilation"] = run.dilation()[-1] / d
+    else:
+        obs["normal"] = run.steady_mean(run.floor_normal_force()) / load
+    if factors["damage"] and run.has("breakage_factor_paper_d50"):
+        obs["B"] = run.column("breakage_factor_paper_d50")[-1]
     return obs
 
 
-def changes(obs, ref):
-    """The four measures of `obs` against `ref` (None where one of the two lacks the quantity)."""
-    out = {"peak": abs(obs["peak"] - ref["peak"]) / abs(ref["peak"]),
-           "steady": abs(obs["steady"] - ref["steady"]) / abs(ref["steady"])}
-    a, b = obs["layers_dx"], ref["layers_dx"]
-    out["profile"] = (math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b)) / len(a)) / ref["shear_m"]
-                      if a and len(a) == len(b) else None)
-    out["breakage"] = abs(obs["breakage"] - ref["breakage"]) if "breakage" in obs and "breakage" in ref else None
-    return out
+def final_positions(folder):
+    """{disc id: (x, y)} of a run's state_final.csv, and the periodic width (None if not periodic)."""
+    path = Path(folder) / "state_final.csv"
+    width = read_meta(path).get("periodic_width_m")
+    return {int(r["id"]): (r["x"], r["y"]) for r in read_csv(path)}, float(width) if width else None
 
 
-def spread(obs_list):
-    """Run-to-run spread per measure over the seed runs (their observables), in the units of the
-    measures: the sample standard deviation over the mean for the forces, the standard deviation of
-    the layer profile (rms over layers) over the shear displacement, the standard deviation of B
-    (None when fewer than two runs have the quantity). A change below it is within the noise."""
-    out = {}
-    for m in ("peak", "steady"):
-        vals = [o[m] for o in obs_list]
-        out[m] = statistics.stdev(vals) / abs(statistics.mean(vals)) if len(vals) > 1 else None
-    profiles = [o["layers_dx"] for o in obs_list]
-    if len(profiles) > 1 and all(len(p) == len(profiles[0]) for p in profiles):
-        mean = [statistics.mean(col) for col in zip(*profiles)]
-        var = sum(sum((x - y) ** 2 for x, y in zip(p, mean)) / len(mean) for p in profiles) / (len(profiles) - 1)
-        out["profile"] = math.sqrt(var) / obs_list[0]["shear_m"]
-    else:
-        out["profile"] = None
-    b = [o["breakage"] for o in obs_list if "breakage" in o]
-    out["breakage"] = statistics.stdev(b) if len(b) > 1 else None
-    return out
+def divergence(folder, reference_folder, d):
+    """rms over the discs of |position - reference position| / d (minimum image in a periodic x)."""
+    a, width = final_positions(folder)
+    b, _ = final_positions(reference_folder)
+    if set(a) != set(b):
+        raise ValueError(f"{folder} and {reference_folder} hold different discs")
+    total = 0.0
+    for i, (xb, yb) in b.items():
+        dx = a[i][0] - xb
+        if width:
+            dx -= width * round(dx / width)
+        total += dx * dx + (a[i][1] - yb) ** 2
+    return math.sqrt(total / len(b)) / d
 
 
 def bed(prep_folder):
     """Measured bed height (the top boundary above the valley bottoms) and mean grain size
     (diameter of the mean grain area) of a prepared sample."""
-    state = prep_folder / "state_final.csv"
+    state = Path(prep_folder) / "state_final.csv"
     height = float(read_meta(state)["wall top y_m"])
     discs = read_csv(state)
     grains = len({int(d["cluster"]) for d in discs})
