@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """End-to-end test of the trade study on a tiny campaign (make_trade_scenes.TOY: 3 seeds, 8 and 16
-grains, 0.05 mm of shear, seconds of CPU): the scenes are written, every case runs through the
+grains, two velocities, 0.05 mm of shear, seconds of CPU): the scenes are written, every case runs through the
 workflow's run_case.py (so each has its provenance.json), trade_report.py takes the ensembles, writes
 ensembles.csv and the figure data, derives the presets, and gnuplot draws the figures as
 reports/make_report.py does.
@@ -87,7 +87,7 @@ def main():
         expect(text[0] == te.HEADER, f"ensembles.csv header: {text[0]}")
         rows = list(csv.DictReader(text))
         knobs = {r["knob"] for r in rows}
-        expect(knobs == {"cs.dt", "cs.grains", "short120.dt"}, f"knobs {knobs}")
+        expect(knobs == {"cs.dt", "cs.grains", "cs.velocity", "short120.dt"}, f"knobs {knobs}")
         for r in rows:
             expect(r["verdict"] in ts.VERDICTS, f"verdict {r['verdict']!r} of {r}")
             expect(int(r["seeds"]) == len(mts.TOY.seeds), f"seeds of {r}")
@@ -105,10 +105,12 @@ def main():
         results = json.loads((report / "results.json").read_text())
         section = next(s for s in results["sections"] if s["id"] == "trade")
         expect(f"{cpu_sum:.0f} s CPU" in section["text"], "the section does not state the measured CPU time")
+        expect("cs.velocity: inertial number" in section["text"], "the section does not give the inertial numbers")
         ids = {c["id"] for c in results["checks"]}
         expect({"presets.preset_fast", "presets.preset_balanced", "presets.preset_reference"} <= ids, f"preset checks: {ids}")
         figs = [f for f in results["figures"] if f["section"] == "trade"]
-        expect({f["id"] for f in figs} == {"trade.cs.dt.shift_vs_cost", "trade.cs.grains.shift_vs_cost", "trade.order.order"},
+        expect({f["id"] for f in figs} == {"trade.cs.dt.shift_vs_cost", "trade.cs.grains.shift_vs_cost", "trade.cs.velocity.shift_vs_cost",
+                                           "trade.order.order"},
                f"figures {[f['id'] for f in figs]}")
         for f in figs:
             render(report, f)

@@ -95,8 +95,8 @@ STUDY = Design(
 )
 # the end-to-end test's campaign (tests/trade/test_trade_toy.py): seconds of CPU in all
 TOY = Design(
-    campaign="trade-toy", seeds=[3, 5, 7], knobs={"dt": [0.05, 0.1, 0.2], "grains": [16, 8]},
-    family_knobs={"cs": ["dt", "grains"], "short120": ["dt"]},
+    campaign="trade-toy", seeds=[3, 5, 7], knobs={"dt": [0.05, 0.1, 0.2], "grains": [16, 8], "velocity": [1.0, 2.0]},
+    family_knobs={"cs": ["dt", "grains", "velocity"], "short120": ["dt"]},
     base={"width_m": 0.003, "grains": 8, "teeth": 3, "shear_displacement_m": 5e-5, "region_top_m": 0.006},
     short_dt_crit={"short120": 120}, centre=dict(CENTRE, grains=8),
 )

@@ -108,6 +108,26 @@ def order_lines(rows):
     return lines
 
 
+def inertial_lines(cases, runs):
+    """The inertial number of each velocity and mass setting (make_trade_scenes.inertial_number), from
+    the measured bed of the sample of the first seed that has one."""
+    lines = []
+    for knob in ("velocity", "mass"):
+        found = {}
+        for c in sorted(cases.values(), key=lambda c: c.seed):
+            prep = Path(runs) / c.sample
+            if c.family != "cs" or knob not in c.member_of or c.knobs[knob] in found or not (prep / "state_final.csv").exists():
+                continue
+            h, d = tm.bed(prep)
+            stress = c.factors["load_N"] / (c.factors["width_m"] * mts.ms.COMMON["thickness_m"])
+            found[c.knobs[knob]] = mts.inertial_number(mts.velocity_m_s(c.knobs["velocity"]), h, d, stress,
+                                                       mts.ms.COMMON["density_kg_m3"] * c.knobs["mass"])
+        if found:
+            lines.append(f"cs.{knob}: inertial number I = gamma_dot d sqrt(rho / p) (measured bed): "
+                         + ", ".join(f"{k:g}: {v:.2g}" for k, v in sorted(found.items())))
+    return lines
+
+
 def analytic_lines(report):
     """The analytic integrator cases' orders from the report's own results.json, when present."""
     results = json.loads((report / "results.json").read_text())
@@ -152,6 +172,7 @@ def section_text(cases, rows, derived, why, solver, runs, report, scenes, knobs)
     if bad:
         text.append(f"Runs without a result ({len(bad)}): " + ", ".join(f"{n} ({s}{': ' + r if r else ''})" for n, s, r in bad[:30])
                     + (" ..." if len(bad) > 30 else ""))
+    text += inertial_lines(cases, runs)
     text.append("Shifts against the reference setting (shift [95 % interval] verdict, and shift / seed spread):\n" + "\n".join(verdict_lines(rows)))
     order = order_lines(rows)
     analytic = analytic_lines(report)
