@@ -1,8 +1,9 @@
 # Speed/accuracy trade of one knob (validation/trade/trade_report.py): the paired shift of the ensemble
 # mean of each macroscopic measure against the knob's reference setting, with its 95 % Student t
 # interval, over the seed spread of the reference setting (the standard deviation over the seeds),
-# vs the setting's mean CPU time per run. Shaded band: |shift| <= the verdict's fraction of the seed
-# spread; grey dotted lines: one seed spread.
+# vs the setting's mean CPU time per run. Shaded band: +- the verdict's fraction of the seed spread
+# (indistinguishable: the interval contains 0 and is no longer than the band is tall); grey dotted
+# lines: one seed spread.
 # shift.csv: setting,cost_s, then per measure (peak, steady, profile, dilation, normal, B) three
 # columns z, z_low, z_high = shift / spread and its interval / spread (NaN where not measured)
 # band.csv: cost_s,fraction (two rows spanning the cost range)

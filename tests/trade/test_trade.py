@@ -1,5 +1,6 @@
 """The trade study's scene generator, statistics, ensembles, presets and measures (validation/trade/),
 on synthetic data with known answers. Standard library only."""
+import json
 import math
 import re
 import statistics
@@ -257,6 +258,21 @@ class Presets(unittest.TestCase):
                            "paper/C4_loose_cv_nodamage": {"cpu_s": 300.0}, "quick/C3_dense_cs_damage": {"cpu_s": 7.0}}}
         self.assertEqual(tp.paper_saving(0.2, table), (400.0, 200.0))   # twice the step: half the CPU
         self.assertEqual(tp.paper_saving(0.1, table), (400.0, 0.0))
+
+
+class Provenance(unittest.TestCase):
+    def test_measured_cpu_counts_the_campaign_s_cases_only(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            scenes, runs = Path(tmp) / "scenes", Path(tmp) / "runs"
+            scenes.mkdir()
+            for name, cpu, segments in (("a", 2.0, [1.0, 1.5]), ("b", 3.0, [2.0]), ("stale", 100.0, [100.0])):
+                (runs / name).mkdir(parents=True)
+                (runs / name / "provenance.json").write_text(json.dumps(
+                    {"cpu_s": cpu, "cpu_s_all_segments": sum(segments), "segments": [{"wall_s": 2 * x} for x in segments]}))
+                if name != "stale":
+                    (scenes / f"{name}.toml").write_text(f"{mts.FACTORS_TAG}{json.dumps({'seed': 1})}\n[time]\n")
+            self.assertEqual(tc.campaign_cpu(scenes, runs), (4.5, 9.0, 2))
+            self.assertEqual(tc.read_factors(scenes / "a.toml"), {"seed": 1})
 
 
 class Measures(unittest.TestCase):

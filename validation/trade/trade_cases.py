@@ -61,12 +61,16 @@ def load_cases(scenes_dir, runs_dir):
     return cases
 
 
-def campaign_cpu(runs_dir):
-    """(CPU s over all segments, summed wall s, number of cases) from every provenance.json of the
-    campaign's runs (preparations included): what the campaign measured itself."""
+def campaign_cpu(scenes_dir, runs_dir):
+    """(CPU s over all segments, summed wall s, number of cases) from the provenance.json of every
+    scene of the campaign (preparations included; a folder of a case no longer in the campaign is
+    not counted): what the campaign measured itself."""
     cpu = wall = 0.0
     n = 0
-    for prov in Path(runs_dir).glob("*/provenance.json"):
+    for scene in Path(scenes_dir).glob("*.toml"):
+        prov = Path(runs_dir) / scene.stem / "provenance.json"
+        if not prov.exists():
+            continue
         p = json.loads(prov.read_text())
         cpu += p.get("cpu_s_all_segments") or p.get("cpu_s") or 0.0
         wall += sum(s.get("wall_s", 0.0) for s in p.get("segments", [])) or p.get("wall_s") or 0.0

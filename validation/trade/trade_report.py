@@ -149,7 +149,7 @@ def preset_checks(ck, rows, derived, solver, knobs):
 
 def section_text(cases, rows, derived, why, solver, runs, report, scenes, knobs):
     seeds = sorted({c.seed for c in cases.values()})
-    cpu, wall, n = campaign_cpu(runs)
+    cpu, wall, n = campaign_cpu(scenes, runs)
     text = [
         f"What a user trades, measured above the chaos: seed ensembles of one-knob-at-a-time variants of the quick profile's C5A dense "
         f"shear cases (validation/trade/make_trade_scenes.py; {len(cases)} runs on {len(seeds)} sample seeds {', '.join(map(str, seeds))}, "
@@ -219,7 +219,8 @@ def main():
         ck.figure(f"trade.{knob}", "shift_vs_cost", f"Shift with interval vs cost: {knob}",
                   f"Paired shift of the ensemble mean of each macroscopic measure against {knob} = {ref}, with its {ts.LEVEL:.0%} "
                   f"interval, over the seed spread (the standard deviation over the seeds of {ref}), vs the mean CPU time of a run; "
-                  f"labels: the setting. Shaded: the indistinguishable band ({ts.FRACTION} seed spread); dotted: one seed spread.",
+                  f"labels: the setting. Shaded: +-{ts.FRACTION} seed spread: a setting is indistinguishable when its interval contains 0 and "
+                  "is no longer than the band is tall (biased when it excludes 0); dotted: one seed spread.",
                   "reports/figures/trade_shift_cost.gp", str(folder.relative_to(report)))
     ck.figure("trade.order", "order", "What the step changes: the deterministic measures against the step",
               "Ensemble means (95 % interval) of the largest |energy audit residual| and of the distance of the final positions to the "
