@@ -60,7 +60,7 @@ COMMON = {
     "thickness_m": 1.0e-3,       # paper: domain thickness 1 mm
     "damping_ratio": 0.1,        # "small amounts of viscous damping" (section I.A), not given
     "gravity_m_s2": -9.81,       # negligible beside 33.3 N (the whole sample weighs ~4e-3 N)
-    "size_scale": 2.0,           # DESIGN.md: the reading of Table 2 that fills ~15 mm x 15 mm
+    "size_scale": 2.0,           # docs/design.md section 5 item 2: the reading of Table 2 that fills ~15 mm x 15 mm
     "dt_fraction": 0.2,          # of the critical step, sample preparation (docs/scene_reference.md "Time step")
     "shear_dt_fraction": 0.1,    # shear runs: keeps the energy audit below 1e-3 in the violent constant-volume cases
     "shear_velocity_m_s": 0.1,
@@ -120,7 +120,7 @@ def platen_force(p):
 
 
 def sample_mass(p):
-    """Every grain type has the disc area of one Single disc (DESIGN.md); radius 0.15 mm x size_scale."""
+    """Every grain type has the disc area of one Single disc (docs/design.md section 3.2); radius 0.15 mm x size_scale."""
     r = 0.5 * PAPER["single_diameter_m"] * size_scale(p)
     return p["grains"] * COMMON["density_kg_m3"] * math.pi * r * r * COMMON["thickness_m"]
 
