@@ -55,7 +55,8 @@ PREAMBLE = REPO_ROOT / "reports" / "figures" / "preamble.gp"
 GNUPLOT_TIMEOUT_S = 120
 
 # verdict -> CSS colour class (the Markdown writer uses the same keys for its badges).
-VERDICT_CLASS = {"pass": "pass", "fail": "fail", "differs from the paper": "differ", "info": "info"}
+VERDICT_CLASS = {"pass": "pass", "fail": "fail", "differs from the paper": "differ", "info": "info",
+                 "reproduced": "pass", "differs": "differ", "not tested": "info"}  # the paper claims (paper_comparisons.py)
 
 
 class ReportError(Exception):
