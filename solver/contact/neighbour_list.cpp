@@ -32,7 +32,7 @@ void permute(std::vector<T>& v, const std::vector<std::int32_t>& order, std::vec
 }
 }  // namespace
 
-bool NeighbourList::rebuild(Discs& d) {
+bool NeighbourList::rebuild(Discs& d, const BondedPairs& bonded) {
   ++rebuilds_;
   const std::size_t n = d.size();
   // Grid: cells at least one cut-off (largest pair distance + skin) wide.
@@ -99,7 +99,7 @@ bool NeighbourList::rebuild(Discs& d) {
     sort_by_cell(d);
     resorted = true;
   }
-  build_pairs(d);
+  build_pairs(d, bonded);
   carry_history(resorted);
   return resorted;
 }
@@ -127,7 +127,7 @@ void NeighbourList::sort_by_cell(Discs& d) {
   permute(cell_of_, order_, scratch_i_);
 }
 
-void NeighbourList::build_pairs(const Discs& d) {
+void NeighbourList::build_pairs(const Discs& d, const BondedPairs& bonded) {
   const std::size_t n = d.size();
   start_.resize(n + 1);
   partner_.clear();
@@ -145,7 +145,8 @@ void NeighbourList::build_pairs(const Discs& d) {
     int cx, cy;
     cell_coords(c, cx, cy);
     const double xi = d.x[i], yi = d.y[i], ri = d.radius[i] + skin_;
-    const std::int32_t cli = d.cluster[i];
+    const std::int32_t idi = d.id[i];
+    const bool may_bond = bonded.any();
     auto consider = [&](std::int32_t j) {
       double dx = d.x[static_cast<std::size_t>(j)] - xi;
       if (periodic) {
@@ -155,7 +156,7 @@ void NeighbourList::build_pairs(const Discs& d) {
       const double dy = d.y[static_cast<std::size_t>(j)] - yi;
       const double cut = ri + d.radius[static_cast<std::size_t>(j)];
       if (dx * dx + dy * dy >= cut * cut) return;
-      if (cli >= 0 && d.cluster[static_cast<std::size_t>(j)] == cli) return;  // bonded, not a contact
+      if (may_bond && bonded.bonded(idi, d.id[static_cast<std::size_t>(j)])) return;  // held by its bond
       partner_.push_back(j);
     };
     // same cell: discs after i in cell order

@@ -1,7 +1,8 @@
 #pragma once
 // Verlet neighbour list built from a cell grid (O(N)), periodic in x when a width is given.
 //
-// A pair (i, j) is listed when |x_j - x_i| < r_i + r_j + skin (minimum image in x). The list stays
+// A pair (i, j) is listed when |x_j - x_i| < r_i + r_j + skin (minimum image in x) and no bond joins
+// it (contact/bonded_pairs.hpp). The list stays
 // valid while no disc has moved more than skin / 2 since the build (the caller tracks a bound).
 // Each listed pair carries the tangential history xi of its contact; xi is zero while the discs do
 // not touch and survives rebuilds and re-sorting of the discs.
@@ -14,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "contact/bonded_pairs.hpp"
 #include "core/discs.hpp"
 
 namespace dem2d {
@@ -24,7 +26,8 @@ class NeighbourList {
   void configure(double periodic_width, double skin, bool sort_discs);
 
   // Rebuilds the list; re-sorts `discs` when configured to. Returns true if discs were re-sorted.
-  bool rebuild(Discs& discs);
+  // The pairs `bonded` names (by persistent id) are left out: their bonds hold them.
+  bool rebuild(Discs& discs, const BondedPairs& bonded = BondedPairs());
 
   // CSR half list: partners of disc i are partner[start[i] .. start[i+1]).
   const std::vector<std::int32_t>& start() const { return start_; }
@@ -53,7 +56,7 @@ class NeighbourList {
   int cell_id(int cx, int cy) const;
   void cell_coords(int id, int& cx, int& cy) const;
   void sort_by_cell(Discs& discs);
-  void build_pairs(const Discs& discs);
+  void build_pairs(const Discs& discs, const BondedPairs& bonded);
   void carry_history(bool resorted);
 
   double width_ = 0, skin_ = 0;

@@ -95,6 +95,9 @@ DiscStateFile read_disc_state(const std::string& path) {
 std::string disc_state_csv(const Simulation& sim, const std::map<std::string, std::string>& meta) {
   std::string out = "# dem2d disc state\n# units: x y m, theta rad, vx vy m/s, omega rad/s, radius m, sliding_work J; velocities at whole steps\n";
   for (const auto& kv : meta) out += "# " + kv.first + " = " + kv.second + "\n";
+  char total[64];  // the ledger's total (Eq. 2, once per contact), which [discs_file] sliding_work = "keep" continues
+  std::snprintf(total, sizeof total, "# sliding_work_total_J = %.17g\n", sim.ledger.sliding_work);
+  out += total;
   out += "id,x,y,theta,vx,vy,omega,radius,cluster,sliding_work,x_image\n";
   const Discs& d = sim.discs;
   const auto& index = sim.index_of_id();

@@ -2,6 +2,7 @@
 // Disc-state CSV: the format runs write and scenes read, so a prepared packing is reused exactly.
 //   # dem2d disc state
 //   # time_s = <t>            (comment lines: key = value metadata, e.g. walls' positions)
+//   # sliding_work_total_J = <W>  (the run's total sliding work, Eq. 2; [discs_file] sliding_work = "keep")
 //   id,x,y,theta,vx,vy,omega,radius,cluster,sliding_work,x_image
 // Units: m, rad, m/s, rad/s, J; velocities at whole steps. Values are written with 17 significant
 // digits, so a packing read back has exactly the positions, radii and whole-step velocities written.

@@ -45,7 +45,8 @@ void read_clusters_file(const std::string& path, int first_disc, int file_discs,
     for (std::size_t k = 0; k < members.size(); ++k) {
       const int d = first_disc + members[k];
       DiscSpec& disc = s.discs[static_cast<std::size_t>(d)];
-      if (disc.cluster != index + first_cluster)
+      // (a dead cluster keeps the members it had; they now belong to its fragments or to none)
+      if (c.alive && disc.cluster != index + first_cluster)
         t.refuse("members", "disc " + std::to_string(members[k]) + " has cluster " + std::to_string(disc.cluster) +
                                 " in the state file, not " + std::to_string(index));
       if (std::fabs(disc.radius - c.shape.radii[k]) > 1e-9 * disc.radius)

@@ -9,6 +9,7 @@
 #include "clusters/declustering.hpp"
 #include "contact/contact_law.hpp"
 #include "damage/damage_settings.hpp"
+#include "io/contacts_csv.hpp"
 #include "observe/rest_criterion.hpp"
 
 namespace dem2d {
@@ -50,6 +51,12 @@ struct Scene {
     bool alive = true;  // a cluster of a clusters file may have broken up already
   };
   std::vector<Cluster> clusters;
+  // [discs_file] contacts_path: the contact history of the discs file's step (read back exactly)
+  bool has_contacts = false;
+  ContactsFile contacts;
+  // [discs_file] sliding_work: "keep" continues the ledger's total sliding work (Eq. 2) from the discs
+  // file (its "# sliding_work_total_J" line) beside the discs' W_i; "reset" starts both at zero
+  double initial_sliding_work = 0;  // J
   // [damage]
   DamageSettings damage;
   // [output]
@@ -59,6 +66,7 @@ struct Scene {
   int layers = 0;              // layer profiles (observe/layer_profile.hpp); 0: none
   bool energy_audit = true;    // dissipation totals and the energy residual (observe/energy_ledger.hpp)
   long checkpoint_interval = 0;  // steps between checkpoints (a multiple of output_interval); 0: default
+  bool contacts_output = true;  // a contacts file beside every written disc state
   // [stop]
   RestCriterion rest;
   // [checks], [neighbours]

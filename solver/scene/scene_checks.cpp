@@ -89,9 +89,18 @@ void check_scene_geometry(const Scene& s) {
     const std::size_t i = discs.add(d.x, d.y, d.radius, s.density, s.thickness);
     discs.cluster[i] = d.cluster;
   }
+  BondedPairs bonded;  // a bond's discs touch by construction; every other pair must not overlap too much
+  {
+    std::vector<std::int32_t> a, b;
+    for (const auto& bd : s.bonds) {
+      a.push_back(bd[0]);
+      b.push_back(bd[1]);
+    }
+    bonded.build(discs.size(), a, b);
+  }
   NeighbourList nl;
   nl.configure(W, 0.0, false);
-  nl.rebuild(discs);
+  nl.rebuild(discs, bonded);
   for (std::size_t i = 0; i < discs.size(); ++i) {
     for (std::int32_t k = nl.start()[i]; k < nl.start()[i + 1]; ++k) {
       const std::size_t j = static_cast<std::size_t>(nl.partner()[static_cast<std::size_t>(k)]);

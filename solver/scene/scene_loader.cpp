@@ -9,8 +9,10 @@
 
 #include "clusters/catalogue.hpp"
 #include "core/time_step.hpp"
+#include "io/contacts_csv.hpp"
 #include "io/disc_state_csv.hpp"
 #include "io/text_file.hpp"
+#include "scene/glue.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_checks.hpp"
@@ -19,6 +21,7 @@
 #include "scene/scene_clusters.hpp"
 #include "scene/step_presets.hpp"
 #include "scene/toml_reader.hpp"
+#include "scene/touching.hpp"
 
 namespace dem2d {
 
@@ -171,6 +174,9 @@ Wall read_wall(TomlTable& t, const Scene& s, const DiscStateFile& state) {
   w.law = read_law(t, s.disc_law);
   w.servo_kn = std::max(w.law.kn, s.disc_law.kn);
   w.glue_touching = t.text("glue", "none", {"none", "touching"}) == "touching";
+  if (w.glue_touching && discs_touching_wall(w, s).empty())
+    t.refuse("glue", "no disc touches wall \"" + w.name + "\" (an overlap, or a gap of at most " + std::to_string(kTouchingTolerance) +
+                         " of the radius), so glue = \"touching\" would glue nothing");
   t.finish();
   return w;
 }
@@ -190,7 +196,7 @@ std::array<int, 2> read_bond(TomlTable& t, const Scene& s) {
   double dx = c.x - a.x;
   if (s.periodic_width > 0) dx -= s.periodic_width * std::round(dx / s.periodic_width);
   const double gap = std::hypot(dx, c.y - a.y) - (a.radius + c.radius);
-  if (std::fabs(gap) > 1e-6 * (a.radius + c.radius))
+  if (std::fabs(gap) > touching_gap(a.radius + c.radius))
     t.refuse("discs", "bonded discs must touch (gap " + std::to_string(gap) + " m); bonds are made at zero overlap");
   t.finish();
   return b;
@@ -267,6 +273,7 @@ void read_output(TomlTable& t, Scene& s) {
   s.layers = static_cast<int>(t.integer("layers", 0, 0, 10000));
   s.energy_audit = t.boolean("energy_audit", true);
   s.checkpoint_interval = t.integer("checkpoint_interval_steps", 0, 1, 1000000000000L);
+  s.contacts_output = t.boolean("contacts", true);
   t.finish();
 }
 
@@ -294,6 +301,25 @@ void read_neighbours(TomlTable& t, Scene& s, double rmin) {
   t.finish();
 }
 
+// The ledger's total sliding work of the run that wrote a discs file (sliding_work = "keep"). A file
+// without the "# sliding_work_total_J" line is accepted only when no disc has sliding work.
+template <class Refuse>
+double sliding_work_total(const DiscStateFile& state, const std::string& file, Refuse refuse) {
+  const auto it = state.meta.find("sliding_work_total_J");
+  if (it == state.meta.end()) {
+    for (const DiscSpec& d : state.discs)
+      if (d.sliding_work > 0)
+        refuse(file + " has discs with sliding work but no \"# sliding_work_total_J = ...\" line (the total the time series continues): "
+                      "give discs_file.sliding_work = \"reset\", or write the file again with this version");
+    return 0.0;
+  }
+  char* end = nullptr;
+  const double v = std::strtod(it->second.c_str(), &end);
+  if (end == it->second.c_str() || *end != '\0' || !std::isfinite(v) || v < 0)
+    refuse(file + ": \"# sliding_work_total_J = " + it->second + "\" is not a non-negative number");
+  return v;
+}
+
 }  // namespace
 
 Scene load_scene(const std::string& path) {
@@ -318,9 +344,13 @@ Scene load_scene(const std::string& path) {
 
   for (auto& d : top.tables("disc")) s.discs.push_back(read_disc(d));
   DiscStateFile state;
+  long contacts_line = 0;
+  int contacts_discs = 0;
   if (auto f = top.table("discs_file")) {
     const std::string rel = f->text("path");
     const std::string clusters_rel = f->text("clusters_path", "");
+    const std::string contacts_rel = f->text("contacts_path", "");
+    const bool keep_work = f->text("sliding_work", "keep", {"keep", "reset"}) == "keep";
     f->finish();
     const auto dir = std::filesystem::path(path).parent_path();
     const auto full = (dir / rel).string();
@@ -333,7 +363,22 @@ Scene load_scene(const std::string& path) {
       throw asked_by(e, "path");
     }
     const int first = static_cast<int>(s.discs.size());
+    if (keep_work) {
+      s.initial_sliding_work = sliding_work_total(state, full, [&](const std::string& why) { f->refuse("sliding_work", why); });
+    } else {
+      for (DiscSpec& d : state.discs) d.sliding_work = 0;
+    }
     s.discs.insert(s.discs.end(), state.discs.begin(), state.discs.end());
+    if (!contacts_rel.empty()) {
+      try {
+        s.contacts = read_contacts_csv((dir / contacts_rel).string());
+      } catch (const InputError& e) {
+        throw asked_by(e, "contacts_path");
+      }
+      s.has_contacts = true;
+      contacts_line = f->line_of("contacts_path");
+      contacts_discs = static_cast<int>(state.discs.size());
+    }
     if (!clusters_rel.empty()) {
       try {
         read_clusters_file((dir / clusters_rel).string(), first, static_cast<int>(state.discs.size()), s);
@@ -355,6 +400,9 @@ Scene load_scene(const std::string& path) {
   for (auto& c : top.tables("cluster")) read_cluster(c, s, default_scale);
   for (auto& g : top.tables("sample")) read_sample(g, s, default_scale);
   if (s.discs.empty()) top.refuse("disc", "the scene has no discs: give [[disc]], [[cluster]] or [[sample]] tables or a [discs_file]");
+  if (s.has_contacts && static_cast<int>(s.discs.size()) != contacts_discs)
+    throw InputError(path, contacts_line, "discs_file.contacts_path",
+                     "a contact history continues the discs file's own discs: the scene may have no other discs ([[disc]], [[cluster]], [[sample]])");
   for (auto& w : top.tables("wall")) s.walls.push_back(read_wall(w, s, state));
   s.bond_law = s.disc_law;
   if (auto bm = top.table("bond_material")) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "scene/glue.hpp"
+
 namespace dem2d {
 
 Simulation build_simulation(const Scene& s) {
@@ -30,8 +32,9 @@ Simulation build_simulation(const Scene& s) {
     sim.discs.sliding_work[i] = d.sliding_work;
     sim.discs.x_image[i] = d.x_image;
   }
-  // Bonded discs form clusters (the neighbour search skips pairs of one cluster): give each bonded
-  // component without a cluster index a new one.
+  // Each connected group of [[bond]]s without a cluster index gets one (the bonds' owner; the cluster
+  // column of the state files). Only the bonded pairs skip the contact law (contact/bonded_pairs.hpp):
+  // two discs of one group that no bond joins touch through an ordinary contact.
   if (!s.bonds.empty()) {
     std::vector<int> root(s.discs.size());
     for (std::size_t i = 0; i < root.size(); ++i) root[i] = static_cast<int>(i);
@@ -76,6 +79,7 @@ Simulation build_simulation(const Scene& s) {
   if (s.damage.sliding_work)
     for (const Scene::Cluster& c : s.clusters)
       for (const int d : c.discs) {
+        if (!c.alive) continue;  // a dead cluster of a clusters file: its discs broke off or are in fragments
         const double r = s.discs[static_cast<std::size_t>(d)].radius;
         sim.discs.break_work[static_cast<std::size_t>(d)] = s.damage.W0 * M_PI * r * r * s.thickness;  // Eq. 1: W0 V_i
       }
@@ -85,10 +89,8 @@ Simulation build_simulation(const Scene& s) {
   // Discs touching a wall with glue = "touching" move with it from the start.
   for (Wall& w : sim.walls) {
     if (!w.glue_touching) continue;
-    for (std::size_t i = 0; i < s.discs.size(); ++i) {
-      const DiscSpec& d = s.discs[i];
-      WallTouch touch[4];
-      if (wall_touches(w, s.periodic_width, d.x, d.y, d.radius, touch, 4) == 0) continue;
+    for (const int i : discs_touching_wall(w, s)) {
+      const DiscSpec& d = s.discs[static_cast<std::size_t>(i)];
       w.glued_ids.push_back(static_cast<std::int32_t>(i));
       w.glued_dx.push_back(d.x + d.x_image * s.periodic_width - w.ox);
       w.glued_dy.push_back(d.y - w.oy);
@@ -96,6 +98,8 @@ Simulation build_simulation(const Scene& s) {
     }
   }
   sim.initialise();
+  if (s.has_contacts) sim.continue_from(s.contacts);
+  sim.ledger.sliding_work = s.initial_sliding_work;  // [discs_file] sliding_work
   return sim;
 }
 

@@ -22,6 +22,7 @@
 #include "observe/layer_profile.hpp"
 #include "observe/rest_criterion.hpp"
 #include "sim/build_simulation.hpp"
+#include "sim/contact_state.hpp"
 
 namespace dem2d {
 
@@ -231,6 +232,7 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
   // a disc state with its companions: the clusters (to read back with the state) and layer profiles
   auto write_state = [&](const Simulation& at, const std::string& suffix) {
     write("state_" + suffix + ".csv", disc_state_csv(at, state_meta(at, s)));
+    if (s.contacts_output) write("contacts_" + suffix + ".csv", contacts_csv(at));
     if (!at.clusters.clusters.empty()) write("clusters_" + suffix + ".toml", clusters_toml(at));
     if (s.layers > 0) write("layers_" + suffix + ".csv", layer_profile_csv(layer_profile(at, layer_ref, s.layers), at.time()));
   };

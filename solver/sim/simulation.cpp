@@ -89,7 +89,14 @@ void Simulation::sync_discs() {
 void Simulation::rebuild() {
   if (forces_ready_) throw std::logic_error("Simulation::rebuild with pending forces");
   sync_discs();
-  const bool resorted = nlist_.rebuild(discs);
+  bond_id_a_.resize(bonds.size());
+  bond_id_b_.resize(bonds.size());
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    bond_id_a_[k] = discs.id[static_cast<std::size_t>(bonds.i[k])];
+    bond_id_b_[k] = discs.id[static_cast<std::size_t>(bonds.j[k])];
+  }
+  bonded_.build(discs.size(), bond_id_a_, bond_id_b_);
+  const bool resorted = nlist_.rebuild(discs, bonded_);
   if (nlist_.lost_pairs() > 0) {
     std::ostringstream m;
     m << nlist_.lost_pairs() << " touching disc pair(s) moved apart by more than the Verlet skin (" << settings.skin
@@ -112,17 +119,21 @@ void Simulation::rebuild() {
   }
   index_of_id_.resize(n);
   for (std::size_t i = 0; i < n; ++i) index_of_id_[static_cast<std::size_t>(discs.id[i])] = static_cast<std::int32_t>(i);
-  for (std::size_t w = 0; w < walls.size(); ++w) {
-    auto& cand = wall_candidates_[w];
-    cand.clear();
-    for (std::size_t i = 0; i < n; ++i)
-      if (wall_envelope_distance(walls[w], discs.x[i], discs.y[i]) < discs.radius[i] + settings.skin)
-        cand.push_back(static_cast<std::int32_t>(i));
-  }
+  find_wall_candidates();
   count_glued_partners();
   pack_state();
   index_pair_masses();
   disp_bound_ = 0;
+}
+
+void Simulation::find_wall_candidates() {
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    auto& cand = wall_candidates_[w];
+    cand.clear();
+    for (std::size_t i = 0; i < discs.size(); ++i)
+      if (wall_envelope_distance(walls[w], discs.x[i], discs.y[i]) < discs.radius[i] + settings.skin)
+        cand.push_back(static_cast<std::int32_t>(i));
+  }
 }
 
 // sqrt(m_eff) of every listed pair and every bond, m_eff = 1 / (1/m_i + 1/m_j): the dashpots'

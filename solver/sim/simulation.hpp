@@ -23,6 +23,7 @@
 #include "contact/contact_law.hpp"
 #include "contact/neighbour_list.hpp"
 #include "core/discs.hpp"
+#include "io/contacts_csv.hpp"
 #include "observe/energy_ledger.hpp"
 
 namespace dem2d {
@@ -79,6 +80,12 @@ class Simulation {
   std::string checkpoint();
   void restore(const std::string& bytes);
 
+  // The contacts file of the current step (after observe()), and the continuation from one written
+  // with the disc state this simulation was built from (sim/contact_state.cpp): bit-identical to the
+  // run that wrote it. Throws InputError for a file that does not fit.
+  ContactsFile contacts() const;
+  void continue_from(const ContactsFile& f);
+
   std::int64_t step_count() const { return step_; }
   double time() const { return time_; }
   const BlowUp& blow_up() const { return blow_up_; }
@@ -118,6 +125,7 @@ class Simulation {
   struct alignas(32) PackedForce { double fx = 0, fy = 0, tq = 0, ii = 0; };
 
   void rebuild();
+  void find_wall_candidates();  // the discs near each wall (at rebuilds)
   void index_pair_masses();
   void count_glued_partners();  // for the servo's stiffness bound (boundaries/servo.hpp)
   void pack_state();
@@ -146,6 +154,8 @@ class Simulation {
   bool soa_stale_ = false;     // `discs` kinematics older than packed_
 
   NeighbourList nlist_;
+  BondedPairs bonded_;  // the pairs the neighbour list leaves to the bonds (by id), rebuilt with it
+  std::vector<std::int32_t> bond_id_a_, bond_id_b_;  // scratch of rebuild
   std::vector<double> pair_meff_sqrt_;  // per listed pair (index_pair_masses)
   std::vector<double> bond_meff_sqrt_;  // per bond (index_pair_masses)
   std::vector<double> bond_fx_, bond_fy_;  // scratch of bond_forces

@@ -9,7 +9,7 @@ Two runs are made, each in a fresh temporary folder:
   1. `dem2d run CASE --out TMP/out` with TMP/out absent;
   2. the same with TMP/out already holding a sentinel file.
 Each run must exit with code 2, print on stderr the path of the file at fault (the case, or the
-disc-state or clusters file its [discs_file] names), ':LINE:' when a line is expected, the key and the reason;
+disc-state, clusters or contacts file its [discs_file] names), ':LINE:' when a line is expected, the key and the reason;
 and leave TMP/out absent (run 1) or holding exactly the unchanged sentinel (run 2).
 Cases named generated_* are built at test time in the temporary folder (files above the size
 limits: sparse, so they are cheap), and must be refused within a few seconds.
@@ -87,9 +87,10 @@ def prepare(case, tmp):
     m = re.search(r'^\[discs_file\][^\[]*?^path\s*=\s*"([^"]*)"', text, re.M | re.S)
     if m:
         at_fault.append(os.path.join(os.path.dirname(p), m.group(1)))
-    m = re.search(r'^\[discs_file\][^\[]*?^clusters_path\s*=\s*"([^"]*)"', text, re.M | re.S)
-    if m:
-        at_fault.append(os.path.join(os.path.dirname(p), m.group(1)))
+    for key in ("clusters_path", "contacts_path"):
+        m = re.search(r'^\[discs_file\][^\[]*?^' + key + r'\s*=\s*"([^"]*)"', text, re.M | re.S)
+        if m:
+            at_fault.append(os.path.join(os.path.dirname(p), m.group(1)))
     return p, at_fault
 
 
