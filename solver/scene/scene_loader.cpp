@@ -375,6 +375,10 @@ Scene load_scene(const std::string& path) {
       } catch (const InputError& e) {
         throw asked_by(e, "contacts_path");
       }
+      const auto a = state.meta.find("step"), b = s.contacts.meta.find("step");
+      if (a != state.meta.end() && b != s.contacts.meta.end() && a->second != b->second)
+        f->refuse("contacts_path", s.contacts.path + " was written at step " + b->second + ", the discs file at step " + a->second +
+                                       ": give the contacts file written beside the discs file");
       s.has_contacts = true;
       contacts_line = f->line_of("contacts_path");
       contacts_discs = static_cast<int>(state.discs.size());

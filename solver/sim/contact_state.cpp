@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "scene/input_error.hpp"
@@ -196,6 +197,17 @@ void Simulation::continue_from(const ContactsFile& f) {
     file_force[i] = {r.fx, r.fy, r.torque, 0.0};
   }
   pack_state();
+  // The pairs touching now (the list initialise() built from the discs file's positions): the file
+  // must list every one of them, or it belongs to another state.
+  std::set<std::pair<std::int32_t, std::int32_t>> touching;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::int32_t k = nlist_.start()[i]; k < nlist_.start()[i + 1]; ++k) {
+      const std::size_t j = static_cast<std::size_t>(nlist_.partner()[static_cast<std::size_t>(k)]);
+      double dx = discs.x[j] - discs.x[i];
+      if (settings.periodic_width > 0) dx -= settings.periodic_width * std::round(dx / settings.periodic_width);
+      const double dy = discs.y[j] - discs.y[i], rs = discs.radius[i] + discs.radius[j];
+      if (dx * dx + dy * dy < rs * rs) touching.insert({std::min(discs.id[i], discs.id[j]), std::max(discs.id[i], discs.id[j])});
+    }
   // 2. The neighbour list, pair by pair in the file's order.
   std::vector<std::int32_t> start(n + 1, 0), partner;
   std::vector<double> hist;
@@ -208,7 +220,11 @@ void Simulation::continue_from(const ContactsFile& f) {
     if (i == j) refuse(r, "id_j", "a pair of a disc with itself");
     partner.push_back(static_cast<std::int32_t>(j));
     hist.push_back(r.xi);
+    touching.erase({std::min(r.id_i, r.id_j), std::max(r.id_i, r.id_j)});
   }
+  if (!touching.empty())
+    throw InputError(f.path, 0, "", "discs " + std::to_string(touching.begin()->first) + " and " + std::to_string(touching.begin()->second) +
+                                        " touch in the discs file, but this file does not list them: the two files are not of one written state");
   for (; holder < n; ++holder) start[holder + 1] = static_cast<std::int32_t>(partner.size());
   nlist_.restore(std::move(start), std::move(partner), std::move(hist), nlist_.rebuild_count());
   // 3. Wall-contact springs in their slots (walls this scene does not have are left out).
