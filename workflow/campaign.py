@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 # the keys of a scene that name files it reads (docs/scene_reference.md, [discs_file])
-FILE_KEYS = (("discs_file", "path"), ("discs_file", "clusters_path"))
+FILE_KEYS = (("discs_file", "path"), ("discs_file", "clusters_path"), ("discs_file", "contacts_path"))
 
 
 @dataclass

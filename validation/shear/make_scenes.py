@@ -86,6 +86,13 @@ PROFILES = {
 # which {base} is the preparation's run folder, e.g. ("contacts_path", '"{base}/contacts_final.csv"')
 # or ("sliding_work", '"keep"'). One line per key.
 SHEAR_DISCS_FILE_KEYS = [
+    # the preparation's contact history (tangential springs, neighbour list, half-step velocities): the
+    # shear starts from the prepared sample exactly as the preparation left it (issue 20 item 5)
+    ("contacts_path", '"{base}/contacts_final.csv"'),
+    # the sliding work of Eq. 2-3 counts from the start of the shear, for W_i (Eq. 1) and for the plotted
+    # work per area alike: the paper's B compares before and after the shear event and its Figures 4, 9,
+    # 10 plot B against the work of the shear (docs/scene_reference.md, [discs_file] sliding_work)
+    ("sliding_work", '"reset"'),
 ]
 W0_SWEEP = [1e6, 3e6, 1e7, 3e7, 1e8]
 
