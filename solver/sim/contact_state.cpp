@@ -160,6 +160,18 @@ void Simulation::continue_from(const ContactsFile& f) {
     if (id < 0 || static_cast<std::size_t>(id) >= n) refuse(r, key, "disc id " + std::to_string(id) + " is not a disc of the discs file (" + std::to_string(n) + " discs)");
     return static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(id)]);
   };
+  // The pairs touching now (the list initialise() built from the discs file's positions, in the
+  // indices before the re-ordering below): the file must list every one of them, or it belongs to
+  // another state.
+  std::set<std::pair<std::int32_t, std::int32_t>> touching;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::int32_t k = nlist_.start()[i]; k < nlist_.start()[i + 1]; ++k) {
+      const std::size_t j = static_cast<std::size_t>(nlist_.partner()[static_cast<std::size_t>(k)]);
+      double dx = discs.x[j] - discs.x[i];
+      if (settings.periodic_width > 0) dx -= settings.periodic_width * std::round(dx / settings.periodic_width);
+      const double dy = discs.y[j] - discs.y[i], rs = discs.radius[i] + discs.radius[j];
+      if (dx * dx + dy * dy < rs * rs) touching.insert({std::min(discs.id[i], discs.id[j]), std::max(discs.id[i], discs.id[j])});
+    }
   // 1. The discs in the file's memory order, with its half-step velocities.
   std::vector<std::int32_t> order;
   std::vector<std::uint8_t> seen(n, 0);
@@ -197,17 +209,6 @@ void Simulation::continue_from(const ContactsFile& f) {
     file_force[i] = {r.fx, r.fy, r.torque, 0.0};
   }
   pack_state();
-  // The pairs touching now (the list initialise() built from the discs file's positions): the file
-  // must list every one of them, or it belongs to another state.
-  std::set<std::pair<std::int32_t, std::int32_t>> touching;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::int32_t k = nlist_.start()[i]; k < nlist_.start()[i + 1]; ++k) {
-      const std::size_t j = static_cast<std::size_t>(nlist_.partner()[static_cast<std::size_t>(k)]);
-      double dx = discs.x[j] - discs.x[i];
-      if (settings.periodic_width > 0) dx -= settings.periodic_width * std::round(dx / settings.periodic_width);
-      const double dy = discs.y[j] - discs.y[i], rs = discs.radius[i] + discs.radius[j];
-      if (dx * dx + dy * dy < rs * rs) touching.insert({std::min(discs.id[i], discs.id[j]), std::max(discs.id[i], discs.id[j])});
-    }
   // 2. The neighbour list, pair by pair in the file's order.
   std::vector<std::int32_t> start(n + 1, 0), partner;
   std::vector<double> hist;

@@ -6,7 +6,8 @@
 
 For each grain type of the paper's matrix (Single, C3, C4, C5A, CMIX): a small preparation (random
 grains pressed by a servo platen for a fixed time) and a short shear run that starts from it (the
-sawtooth floor moving under a glued, load-controlled top, damage on with a low W0 so that discs
+sawtooth floor moving under a glued, load-controlled top, continued from the preparation's contacts
+file as the shear campaigns are, damage on with a low W0 so that discs
 break within the run). REGRESSION scenes, not validations: they exist so that `make test` catches a
 change of any grain type's trajectory in seconds (tests/golden/golden.py, CTest label golden).
 
@@ -103,7 +104,9 @@ duration_s = 2.0e-3
 {COMMON}
 [discs_file]
 path = "../out/grains_{grain}_prepare/state_final.csv"
-{clusters}
+{clusters}contacts_path = "../out/grains_{grain}_prepare/contacts_final.csv"
+sliding_work = "reset"
+
 {floor(0.1)}
 [[wall]]
 name = "top"
