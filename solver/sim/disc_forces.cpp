@@ -2,6 +2,7 @@
 // kick and drift of every disc (see simulation.hpp).
 #include <cmath>
 
+#include "contact/pair_kinematics.hpp"
 #include "sim/simulation.hpp"
 
 namespace dem2d {
@@ -48,21 +49,19 @@ void Simulation::disc_forces() {
         bad_j_ = static_cast<std::int32_t>(j);
         bad_bond_ = false;
       }
-      // relative velocity of j w.r.t. i at the contact point; t = (-ny, nx)
-      const double rvx = pj.vx - pi.vx, rvy = pj.vy - pi.vy;
-      const double delta_dot = -(rvx * nx + rvy * ny);
-      const double vt = -rvx * ny + rvy * nx - (pi.om * pi.r + pj.om * pj.r);
+      // relative motion of j w.r.t. i at the contact point, the middle of the overlap; t = (-ny, nx)
+      const PairRates pr = pair_rates(nx, ny, d, inv_d, pj.vx - pi.vx, pj.vy - pi.vy, pi.r, pj.r, pi.om, pj.om, dt);
       const double meff_sqrt = msq[k];  // sqrt(m_eff), m_eff = 1 / (1/m_i + 1/m_j)
-      const ContactForce c = contact_force(delta, delta_dot, vt, dt, cn0 * meff_sqrt, ct0 * meff_sqrt, law, hist[k]);
-      // force on j: fn n + ft t; on i the opposite; torque -r ft on both
+      const ContactForce c = contact_force(delta, pr.delta_dot, pr.vt, dt, cn0 * meff_sqrt, ct0 * meff_sqrt, law, hist[k]);
+      // force on j: fn n + ft t; on i the opposite; torque -a ft on each (a_i + a_j = d: no net moment)
       const double Fx = c.fn * nx - c.ft * ny, Fy = c.fn * ny + c.ft * nx;
       fxi -= Fx;
       fyi -= Fy;
-      tqi -= pi.r * c.ft;
+      tqi -= pr.ai * c.ft;
       PackedForce& fj = F[j];
       fj.fx += Fx;
       fj.fy += Fy;
-      fj.tq -= pj.r * c.ft;
+      fj.tq -= pr.aj * c.ft;
       if (c.friction_work > 0) {  // Eq. 2: both discs of the contact receive the increment
         swi += c.friction_work;
         sw[j] += c.friction_work;

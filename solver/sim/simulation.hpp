@@ -148,7 +148,7 @@ class Simulation {
   NeighbourList nlist_;
   std::vector<double> pair_meff_sqrt_;  // per listed pair (index_pair_masses)
   std::vector<double> bond_meff_sqrt_;  // per bond (index_pair_masses)
-  std::vector<double> bond_fx_, bond_fy_;  // scratch of bond_forces
+  std::vector<double> bond_fx_, bond_fy_, bond_tqi_, bond_tqj_;  // scratch of bond_forces
   std::int64_t step_ = 0;
   double time_ = 0;
   double disp_bound_ = 0;      // bound on disc displacement since the last rebuild, m

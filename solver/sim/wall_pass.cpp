@@ -58,15 +58,24 @@ void Simulation::wall_forces() {
         const double nx = (p.x - tc.px) * inv_d, ny = (p.y - tc.py) * inv_d;
         const double delta = p.r - tc.dist;
         if (delta > settings.max_overlap_fraction * p.r) { bad_i_ = ii; bad_j_ = -1; bad_bond_ = false; }
+        // The contact point is the middle of the overlap, at the arm a = r - delta/2 from the centre
+        // (the rule of disc pairs, contact/pair_kinematics.hpp); the slip velocity and the torque use
+        // the same arm, so the contact's power is fn delta_dot + ft vt. The wall translates without
+        // rotating, so any of its points moves at its velocity. Closing rate: along a face the
+        // distance changes at exactly -dv.n; at a tip (feature odd) the normal turns with the disc's
+        // motion about the tip, and the rate is the chord form of pair_kinematics.hpp, exact for
+        // d_{n-1} = d_n - dv dt (the tip moves with the wall).
         const double rvx = p.vx - wl.vx, rvy = p.vy - wl.vy;
-        const double delta_dot = -(rvx * nx + rvy * ny);
-        const double vt = -rvx * ny + rvy * nx - p.om * p.r;
+        const double arm = p.r - 0.5 * delta;
+        double delta_dot = -(rvx * nx + rvy * ny);
+        if (tc.feature & 1) delta_dot += 0.5 * dt * inv_d * (rvx * rvx + rvy * rvy);
+        const double vt = -rvx * ny + rvy * nx - p.om * arm;
         const double msq = 1.0 / std::sqrt(p.im);  // m_eff = m: the wall is rigid
         const ContactForce c = contact_force(delta, delta_dot, vt, dt, cn0 * msq, ct0 * msq, law, slot_xi_[idx]);
         const double Fx = c.fn * nx - c.ft * ny, Fy = c.fn * ny + c.ft * nx;
         force_[i].fx += Fx;
         force_[i].fy += Fy;
-        force_[i].tq -= p.r * c.ft;
+        force_[i].tq -= arm * c.ft;
         wfx -= Fx;
         wfy -= Fy;
         contacts += c.fn > 0 && !discs.glued[i];
