@@ -33,6 +33,27 @@ double Simulation::kinetic_energy() const {
   return ke;
 }
 
+// The kinetic energy of the whole-step velocities v_n = v_{n-1/2} + a_n dt / 2 (those of the state
+// files): K_n + sum m (a_n dt / 2)^2 / 2 in terms of the leapfrog's K_n. Not an invariant of the
+// scheme (it oscillates at O(dt^2) about the leapfrog form); for comparison with the written states.
+double Simulation::kinetic_energy_whole_step() const {
+  const double h = 0.5 * settings.dt;
+  double ke = 0;
+  for (std::size_t i = 0; i < discs.size(); ++i) {
+    if (discs.glued[i]) continue;  // counted with their wall
+    const double vx = vx_now(i), vy = vy_now(i), om = omega_now(i);
+    ke += 0.5 * discs.mass[i] * (vx * vx + vy * vy) + 0.5 * om * om / discs.inv_inertia[i];
+  }
+  for (const Wall& w : walls) {
+    const double mass = (w.motion == WallMotion::load ? w.mass : 0.0) + glued_mass(w);
+    double vn = w.vx * w.nx + w.vy * w.ny;
+    if (w.motion == WallMotion::load) vn += ((w.load_fx + w.fx) * w.nx + (w.load_fy + w.fy) * w.ny) / mass * h;
+    const double vt = -w.vx * w.ny + w.vy * w.nx;
+    ke += 0.5 * mass * (vn * vn + vt * vt);
+  }
+  return ke;
+}
+
 double Simulation::elastic_energy() const {
   double el = 0;
   const double width = settings.periodic_width;

@@ -45,9 +45,9 @@ namespace {
 std::string timeseries_header(const Simulation& sim, bool rest) {
   // without the energy audit ([output] energy_audit = false) the dissipation totals and the residual
   // are not measured, and their columns are left out
-  std::string h = sim.settings.energy_audit ? "step,time_s,kinetic_J,elastic_J,friction_dissipated_J,viscous_dissipated_J,external_work_J,"
-                                              "energy_residual_rel,contacts,sliding_work_J,disc_sliding_work_sum_J"
-                                            : "step,time_s,kinetic_J,elastic_J,external_work_J,contacts,sliding_work_J,disc_sliding_work_sum_J";
+  std::string h = sim.settings.energy_audit ? "step,time_s,kinetic_J,kinetic_whole_step_J,elastic_J,friction_dissipated_J,viscous_dissipated_J,"
+                                              "external_work_J,energy_residual_rel,contacts,sliding_work_J,disc_sliding_work_sum_J"
+                                            : "step,time_s,kinetic_J,kinetic_whole_step_J,elastic_J,external_work_J,contacts,sliding_work_J,disc_sliding_work_sum_J";
   if (sim.settings.periodic_width > 0) h += ",sliding_work_per_area_J_m2";
   if (!sim.clusters.clusters.empty())
     h += ",clusters,free_discs,breakage_factor_paper_d50,breakage_factor_mass_median,breaks";
@@ -68,12 +68,12 @@ std::string timeseries_row(Simulation& sim, const InitialSizes& initial, const R
   for (double w : sim.discs.sliding_work) sw += w;
   char b[512];
   if (sim.settings.energy_audit)
-    std::snprintf(b, sizeof b, "%lld,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.6e,%zu,%.12g,%.12g", static_cast<long long>(sim.step_count()),
-                  sim.time(), e.kinetic, e.elastic, e.friction, e.viscous, e.external, e.relative_residual(), sim.contact_count(),
-                  e.sliding_work, sw);
+    std::snprintf(b, sizeof b, "%lld,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.6e,%zu,%.12g,%.12g", static_cast<long long>(sim.step_count()),
+                  sim.time(), e.kinetic, sim.kinetic_energy_whole_step(), e.elastic, e.friction, e.viscous, e.external, e.relative_residual(),
+                  sim.contact_count(), e.sliding_work, sw);
   else
-    std::snprintf(b, sizeof b, "%lld,%.12g,%.12g,%.12g,%.12g,%zu,%.12g,%.12g", static_cast<long long>(sim.step_count()), sim.time(),
-                  e.kinetic, e.elastic, e.external, sim.contact_count(), e.sliding_work, sw);
+    std::snprintf(b, sizeof b, "%lld,%.12g,%.12g,%.12g,%.12g,%.12g,%zu,%.12g,%.12g", static_cast<long long>(sim.step_count()), sim.time(),
+                  e.kinetic, sim.kinetic_energy_whole_step(), e.elastic, e.external, sim.contact_count(), e.sliding_work, sw);
   std::string row = b;
   if (sim.settings.periodic_width > 0) {
     // DESIGN.md sec. 2: the sliding work (Eq. 2, once per contact) over the domain width x thickness
@@ -168,6 +168,8 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
     initial.median = clusters::mass_median_size(grains);
   }
   std::string series = "# dem2d time series: " + s.file + "\n# units: time s, energies J, forces N, displacements m" +
+                       "; kinetic_J = sum m v(n-1/2).v(n+1/2)/2 + I omega(n-1/2) omega(n+1/2)/2 (leapfrog, the audit's)" +
+                       ", kinetic_whole_step_J = sum m v(n)^2/2 + I omega(n)^2/2 (the state files' velocities)" +
                        (s.energy_audit ? "; energy_residual_rel = (kinetic + elastic + dissipated - initial - external) / (|initial| + |external|)\n"
                                        : "; no energy audit ([output] energy_audit = false)\n") +
                        timeseries_header(sim, s.rest.enabled);

@@ -189,6 +189,7 @@ void Simulation::step() {
   else gravity ? kick_drift<false, true>() : kick_drift<false, false>();
   forces_ready_ = false;
   soa_stale_ = true;
+  if (gravity && !walls.empty()) remove_glued_gravity_power();
   move_walls();
   if (!walls.empty()) place_glued_discs();
   after_kick();

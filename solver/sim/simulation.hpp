@@ -95,7 +95,9 @@ class Simulation {
   double fx(std::size_t i) const { return force_[i].fx; }
   double fy(std::size_t i) const { return force_[i].fy; }
   double torque(std::size_t i) const { return force_[i].tq; }
-  double kinetic_energy() const;  // leapfrog form m v_{n-1/2}.v_{n+1/2}/2 (after observe())
+  double kinetic_energy() const;  // leapfrog form m v_{n-1/2}.v_{n+1/2}/2 (after observe()): the audit's
+  // m v_n^2/2 + I omega_n^2/2 with the whole-step velocities the state files write (after observe())
+  double kinetic_energy_whole_step() const;
   double elastic_energy() const;
   std::size_t contact_count() const { return contact_stats().count; }  // touching disc-disc pairs plus disc-wall features
   struct ContactStats {
@@ -129,6 +131,7 @@ class Simulation {
   void add_glued_forces_and_wall_work();
   void move_walls();
   void place_glued_discs();
+  void remove_glued_gravity_power();
   double glued_mass(const Wall& w) const;
   void bond_forces();
   void after_kick();

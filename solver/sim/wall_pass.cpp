@@ -162,6 +162,20 @@ std::vector<std::int32_t> Simulation::discs_touching_wall(std::size_t w) const {
   return ids;
 }
 
+// Glued discs and walls have no weight: a wall's motion (prescribed, servo, or M a_n = (F_load +
+// F_discs) . n for a load wall) never includes gravity, so neither does the work booked. The kick
+// adds gravity's power m g . v_{n+1/2} of every disc (cheapest in its loop); this takes the glued
+// discs' share out again, before they are put back on their wall.
+void Simulation::remove_glued_gravity_power() {
+  double gp = 0;
+  for (const Wall& wl : walls)
+    for (const std::int32_t id : wl.glued_ids) {
+      const std::size_t i = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(id)]);
+      gp += (settings.gx * packed_[i].vx + settings.gy * packed_[i].vy) / packed_[i].im;
+    }
+  gravity_power_ -= gp;
+}
+
 // Glued discs follow their wall exactly: x = wall origin + offset, v = wall velocity, no rotation.
 void Simulation::place_glued_discs() {
   const double W = settings.periodic_width;
