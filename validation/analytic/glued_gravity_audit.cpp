@@ -27,10 +27,11 @@ void glued_gravity_audit(CaseContext& c) {
           largest_residual("analytic/scenes/glued_lift.toml"), 1e-9, true, "-",
           "closed system: the floor's work on its glued discs is their kinetic energy; no gravity work on glued discs",
           "issue 20: 1e-9 (before: 0.39, gravity booked on the glued discs)");
-  c.info("glued_platen.residual", "glued load platen on a column of two discs under gravity: largest |energy residual| (relative)",
-         largest_residual("analytic/scenes/glued_platen.toml"),
-         "-", "NOT below 1e-9: about 1e-3 (zeta 0.3) to 2e-2 (zeta 0) of a 1e-10 J scale, also without gravity and without glue: "
-              "an audit gap of load-controlled walls that this case does not yet close");
+  c.bound("glued_platen.residual", "glued load platen at rest on a column of two discs under gravity: largest |energy residual| (relative)",
+          largest_residual("analytic/scenes/glued_platen.toml"), 1e-9, true, "-",
+          "at rest: nothing moves, nothing is booked; the platen and its glued disc carry no weight (the floor carries the load "
+          "plus the free discs' weight)",
+          "issue 20: 1e-9 (before: 4.1e-3, gravity booked on the glued disc)");
 }
 
 }  // namespace
