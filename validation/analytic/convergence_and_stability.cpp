@@ -4,7 +4,8 @@
 //    about the static overlap d_s = m g / kn: d(t) = d_s + A cos(omega t), omega^2 = kn / m (smooth,
 //    linear). Central difference is second order: the error at a fixed time falls as dt^2.
 //    With damping the exact solution is d_s + A e^{-zeta w t}(cos w_d t + zeta/sqrt(1-zeta^2) sin w_d t);
-//    the dashpot acts on the half-step velocity, which makes the damped scheme first order (recorded).
+//    the dashpot acts on the rate over the step n-1 -> n (the half-step velocity), which makes the
+//    damped scheme first order (recorded, with why, in the check's notes).
 // 7. Stability limit: an isolated bonded pair is exactly one normal and one tangential oscillator,
 //    so the derived step dt_crit = (2/omega)(sqrt(1+zeta^2) - zeta) (core/time_step.hpp) is sharp:
 //    0.95 dt_crit must run 1e5 steps with bounded energy, 1.05 dt_crit must be caught as a blow-up.
@@ -55,7 +56,10 @@ void convergence(CaseContext& c) {
              "central difference is second order for a smooth linear oscillator", "issue 'solver core' case 6: 2 +- 0.2");
   c.info("order_undamped_coarse", "observed order, undamped (dt = T/16 -> T/32)", std::log2(e_und[0] / e_und[1]), "-", "");
   c.info("order_damped", "observed order, damping ratio 0.1 (dt = T/64 -> T/128)", std::log2(e_damp[2] / e_damp[3]), "-",
-         "the dashpot uses the half-step velocity: first order expected");
+         "the dashpot force at t_n uses the rate over the step n-1 -> n (centred at t_{n-1/2}, objective: "
+         "contact/pair_kinematics.hpp), an O(dt) lag: first order expected, at any step (the 'reference' preset only "
+         "shortens it). Order 2 would need the rate extrapolated to t_n (1.5 r_{n-1/2} - 0.5 r_{n-3/2}: one more stored "
+         "rate per contact direction and a new stability bound); not done");
   c.write_csv("convergence.csv", "dt_over_period,error_undamped,error_damped_zeta_0.1", rows);
   c.figure("convergence", "Convergence of the central-difference scheme",
            "Error of the overlap of a disc oscillating on a wall (in permanent contact) after 10.3 periods, relative to the "
