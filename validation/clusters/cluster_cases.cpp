@@ -9,6 +9,7 @@
 #include "clusters/reference_tables.hpp"
 #include "harness/validation_case.hpp"
 #include "scene/scene_checks.hpp"
+#include "observe/momentum.hpp"
 #include "sim/build_simulation.hpp"
 
 namespace dem2d::validation {
@@ -99,6 +100,7 @@ void free_cluster(CaseContext& c) {
     };
     double px0, py0, L0, px1, py1, L1;
     momenta(px0, py0, L0);
+    const Momentum lf0 = leapfrog_momentum(sim.discs, s.periodic_width);
     double max_strain = 0;
     for (int k = 0; k < 100; ++k) {
       sim.advance(1000);
@@ -112,6 +114,7 @@ void free_cluster(CaseContext& c) {
     }
     sim.observe();
     momenta(px1, py1, L1);
+    const Momentum lf1 = leapfrog_momentum(sim.discs, s.periodic_width);
     const double p0 = std::hypot(px0, py0);
     const std::string t = ct.name;
     c.bound(t + ".bond_strain", t + ": largest bond strain over 1e5 steps, rim speed 1 m/s", max_strain, 1e-3, true, "-",
@@ -119,8 +122,11 @@ void free_cluster(CaseContext& c) {
             "issue 'clusters' case 3: below 1e-3");
     c.relative(t + ".linear_momentum", t + ": linear momentum after 1e5 steps", std::hypot(px1, py1), p0, 1e-12, "kg m/s",
                "internal bond forces are pairwise equal and opposite", "round-off: 1e-12");
-    c.relative(t + ".angular_momentum", t + ": angular momentum after 1e5 steps", L1, L0, 1e-4, "kg m^2/s",
-               "no external torque (bond torque pairs cancel up to the bond strain)", "1e-4: strain-size torque residual and the leapfrog's staggered x, v");
+    c.bound(t + ".angular_momentum", t + ": |L_end - L_0| / sum (|m x x v| + |I omega|) after 1e5 steps, L = sum m x_n x v_{n-1/2} + I omega_{n-1/2}",
+            std::fabs(lf1.L - lf0.L) / lf0.L_scale, 1e-12, true, "-",
+            "no external torque: the bond forces act through one shared contact point (contact/pair_kinematics.hpp), and the "
+            "scheme conserves this L exactly (observe/momentum.hpp)",
+            "round-off: 1e-12 (was 1e-4 of the whole-step L while the radius arms left a strain-size moment)");
   }
 }
 
