@@ -25,7 +25,12 @@
 // discs' spin and the orbit rate equal to O(phi^4) (the radius arms made them differ by the bond
 // strain). The usual dv.n (half-step velocity on the whole-step normal) reads a rigid rotation at
 // rate Omega as closing at |d| Omega^2 dt / 2: a dashpot force and a booked dissipation that do not
-// exist, first order in dt. As dt -> 0 both rates tend to the usual ones.
+// exist, first order in dt. As dt -> 0 both rates tend to the usual ones. The slip correction is not
+// optional: with plain dv.t (error phi^2/6) the undamped dimer of tests/unit/test_momentum_balance.cpp
+// (1 % stretch, discs at 0.5 and 2 times the orbit rate, phi ~ 0.01 per step) blows up.
+// Cost (dem2d bench --state, N = 2700, best of 3, nice'd, this shared machine): 28.6 -> 24.3 M
+// particle-steps/s (with the energy audit 26.4 -> 22.4 M) against the radius-arm code; 32.7 M
+// without the slip correction.
 // The power of the pair force stays fn delta_dot + ft vt, with the same arms as its torques.
 #include <cmath>
 
