@@ -102,7 +102,9 @@ class Simulation {
   double fx(std::size_t i) const { return force_[i].fx; }
   double fy(std::size_t i) const { return force_[i].fy; }
   double torque(std::size_t i) const { return force_[i].tq; }
-  double kinetic_energy() const;  // leapfrog form m v_{n-1/2}.v_{n+1/2}/2 (after observe())
+  double kinetic_energy() const;  // leapfrog form m v_{n-1/2}.v_{n+1/2}/2 (after observe()): the audit's
+  // m v_n^2/2 + I omega_n^2/2 with the whole-step velocities the state files write (after observe())
+  double kinetic_energy_whole_step() const;
   double elastic_energy() const;
   std::size_t contact_count() const { return contact_stats().count; }  // touching disc-disc pairs plus disc-wall features
   struct ContactStats {
@@ -137,6 +139,7 @@ class Simulation {
   void add_glued_forces_and_wall_work();
   void move_walls();
   void place_glued_discs();
+  void remove_glued_gravity_power();
   double glued_mass(const Wall& w) const;
   void bond_forces();
   void after_kick();
@@ -158,7 +161,7 @@ class Simulation {
   std::vector<std::int32_t> bond_id_a_, bond_id_b_;  // scratch of rebuild
   std::vector<double> pair_meff_sqrt_;  // per listed pair (index_pair_masses)
   std::vector<double> bond_meff_sqrt_;  // per bond (index_pair_masses)
-  std::vector<double> bond_fx_, bond_fy_;  // scratch of bond_forces
+  std::vector<double> bond_fx_, bond_fy_, bond_tqi_, bond_tqj_;  // scratch of bond_forces
   std::int64_t step_ = 0;
   double time_ = 0;
   double disp_bound_ = 0;      // bound on disc displacement since the last rebuild, m

@@ -58,15 +58,24 @@ void Simulation::wall_forces() {
         const double nx = (p.x - tc.px) * inv_d, ny = (p.y - tc.py) * inv_d;
         const double delta = p.r - tc.dist;
         if (delta > settings.max_overlap_fraction * p.r) { bad_i_ = ii; bad_j_ = -1; bad_bond_ = false; }
+        // The contact point is the middle of the overlap, at the arm a = r - delta/2 from the centre
+        // (the rule of disc pairs, contact/pair_kinematics.hpp); the slip velocity and the torque use
+        // the same arm, so the contact's power is fn delta_dot + ft vt. The wall translates without
+        // rotating, so any of its points moves at its velocity. Closing rate: along a face the
+        // distance changes at exactly -dv.n; at a tip (feature odd) the normal turns with the disc's
+        // motion about the tip, and the rate is the chord form of pair_kinematics.hpp, exact for
+        // d_{n-1} = d_n - dv dt (the tip moves with the wall).
         const double rvx = p.vx - wl.vx, rvy = p.vy - wl.vy;
-        const double delta_dot = -(rvx * nx + rvy * ny);
-        const double vt = -rvx * ny + rvy * nx - p.om * p.r;
+        const double arm = p.r - 0.5 * delta;
+        double delta_dot = -(rvx * nx + rvy * ny);
+        if (tc.feature & 1) delta_dot += 0.5 * dt * inv_d * (rvx * rvx + rvy * rvy);
+        const double vt = -rvx * ny + rvy * nx - p.om * arm;
         const double msq = 1.0 / std::sqrt(p.im);  // m_eff = m: the wall is rigid
         const ContactForce c = contact_force(delta, delta_dot, vt, dt, cn0 * msq, ct0 * msq, law, slot_xi_[idx]);
         const double Fx = c.fn * nx - c.ft * ny, Fy = c.fn * ny + c.ft * nx;
         force_[i].fx += Fx;
         force_[i].fy += Fy;
-        force_[i].tq -= p.r * c.ft;
+        force_[i].tq -= arm * c.ft;
         wfx -= Fx;
         wfy -= Fy;
         contacts += c.fn > 0 && !discs.glued[i];
@@ -151,6 +160,20 @@ std::vector<std::int32_t> Simulation::discs_touching_wall(std::size_t w) const {
       ids.push_back(discs.id[i]);
   }
   return ids;
+}
+
+// Glued discs and walls have no weight: a wall's motion (prescribed, servo, or M a_n = (F_load +
+// F_discs) . n for a load wall) never includes gravity, so neither does the work booked. The kick
+// adds gravity's power m g . v_{n+1/2} of every disc (cheapest in its loop); this takes the glued
+// discs' share out again, before they are put back on their wall.
+void Simulation::remove_glued_gravity_power() {
+  double gp = 0;
+  for (const Wall& wl : walls)
+    for (const std::int32_t id : wl.glued_ids) {
+      const std::size_t i = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(id)]);
+      gp += (settings.gx * packed_[i].vx + settings.gy * packed_[i].vy) / packed_[i].im;
+    }
+  gravity_power_ -= gp;
 }
 
 // Glued discs follow their wall exactly: x = wall origin + offset, v = wall velocity, no rotation.
