@@ -129,8 +129,9 @@ def main():
         write_json_atomic(out / "run_key.json", key)
 
     cmd = [str(Path(a.dem2d).resolve()), "run", rel(case.scene, root), "--out", str(out), "--quiet"]
-    if resume:
-        cmd.append("--resume")
+    # not resuming: replace the outputs of an earlier attempt of the same inputs (dem2d refuses a
+    # folder holding another run's outputs unless told to)
+    cmd.append("--resume" if resume else "--overwrite")
     t0 = time.time()
     code, cpu, rss = run_dem2d(cmd, root, out / "dem2d.log")
     segment = {"host": prov["host"], "slurm_job_id": prov["slurm_job_id"], "attempt": a.attempt, "resumed": resume,

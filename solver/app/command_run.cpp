@@ -2,32 +2,28 @@
 
 #include "app/commands.hpp"
 #include "scene/scene.hpp"
-#include "sim/run_to_folder.hpp"
+#include "run/run_to_folder.hpp"
 
 namespace dem2d {
 
 int command_run(const std::vector<std::string>& args) {
   std::string scene_path, out;
-  bool quiet = false, resume = false;
+  bool quiet = false, resume = false, overwrite = false;
   for (std::size_t k = 0; k < args.size(); ++k) {
     if (args[k] == "--out" && k + 1 < args.size()) out = args[++k];
     else if (args[k] == "--quiet") quiet = true;
     else if (args[k] == "--resume") resume = true;
+    else if (args[k] == "--overwrite") overwrite = true;
     else if (!args[k].empty() && args[k][0] != '-' && scene_path.empty()) scene_path = args[k];
     else throw UsageError("run: unexpected argument '" + args[k] + "'");
   }
   if (scene_path.empty() || out.empty()) throw UsageError("run needs SCENE.toml and --out DIR");
+  if (resume && overwrite) throw UsageError("run: give --resume or --overwrite, not both");
   const Scene scene = load_scene(scene_path);  // refuses bad input before anything is written
-  try {
-    prepare_output_folder(out);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "dem2d: error: %s\n", e.what());
-    return 2;
-  }
   RunOptions opt;
   opt.out_dir = out;
   opt.progress = !quiet;
-  opt.resume = resume;
+  opt.mode = resume ? FolderMode::resume : overwrite ? FolderMode::overwrite : FolderMode::fresh;
   const int code = run_to_folder(scene, opt);
   if (code == 0 && !quiet) std::fprintf(stderr, "dem2d: %ld steps done; outputs in %s\n", scene.steps, out.c_str());
   return code;

@@ -11,14 +11,16 @@
 namespace {
 const char* kUsage =
     "usage:\n"
-    "  dem2d run SCENE.toml --out DIR [--quiet] [--resume]\n"
+    "  dem2d run SCENE.toml --out DIR [--quiet] [--resume | --overwrite]\n"
     "                                             run a scene, write outputs into DIR; --resume continues\n"
-    "                                             from DIR/checkpoint.bin, bit-identical to an uninterrupted run\n"
+    "                                             from DIR/checkpoint.bin, bit-identical to an uninterrupted run;\n"
+    "                                             --overwrite replaces another run's outputs in DIR\n"
     "  dem2d check SCENE.toml                     check a scene file and print the derived time step\n"
     "  dem2d bench [--n N,...] [--steps S] [--state FILE] [--json FILE] [--write-state DIR]\n"
     "                                             throughput benchmark (particle-steps per second)\n"
     "  dem2d clusters [--json]                    the cluster catalogue and its declustering\n"
-    "exit codes: 0 ok, 1 failure, 2 bad input, 3 numerical blow-up\n";
+    "exit codes: 0 ok, 1 failure, 2 bad input (also an output folder refused), 3 numerical blow-up,\n"
+    "            4 not at rest, 128 + N stopped by signal N (a checkpoint to --resume from)\n";
 }
 
 int main(int argc, char** argv) {

@@ -1,6 +1,8 @@
 #include "scene/clusters_file_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "io/text_file.hpp"
@@ -34,6 +36,10 @@ void read_clusters_file(const std::string& path, int first_disc, int file_discs,
     c.shape.type_name = t.text("type");
     c.alive = t.boolean("alive", true);
     const std::vector<int> members = indices(t, "members", file_discs);
+    std::vector<int> sorted = members;
+    std::sort(sorted.begin(), sorted.end());
+    const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+    if (twice != sorted.end()) t.refuse("members", "disc " + std::to_string(*twice) + " is listed twice");
     const auto x = t.numbers("reference_x_m", Range::any()), y = t.numbers("reference_y_m", Range::any());
     c.shape.radii = t.numbers("radius_m", Range::positive());
     if (x.size() != members.size() || y.size() != members.size() || c.shape.radii.size() != members.size())
@@ -57,12 +63,19 @@ void read_clusters_file(const std::string& path, int first_disc, int file_discs,
     s.clusters.push_back(c);
   }
   const int clusters_read = static_cast<int>(s.clusters.size()) - first_cluster;
+  std::vector<char> listed(static_cast<std::size_t>(file_discs), 0);
+  for (int c = first_cluster; c < first_cluster + clusters_read; ++c)
+    for (const int d : s.clusters[static_cast<std::size_t>(c)].discs) listed[static_cast<std::size_t>(d - first_disc)] = 1;
   for (int d = first_disc; d < first_disc + file_discs; ++d) {
     const int cl = s.discs[static_cast<std::size_t>(d)].cluster;
     if (cl >= clusters_read + first_cluster)
       top.refuse("cluster", "disc " + std::to_string(d - first_disc) + " of the state file has cluster " + std::to_string(cl) +
                                 ", but this file lists only " + std::to_string(clusters_read) + " clusters");
+    if (cl >= 0 && !listed[static_cast<std::size_t>(d - first_disc)])
+      top.refuse("cluster", "disc " + std::to_string(d - first_disc) + " of the state file has cluster " + std::to_string(cl) +
+                                ", but is not among that cluster's members");
   }
+  std::set<std::pair<int, int>> bonded;
   for (auto& t : top.tables("bond")) {
     const auto ij = t.pair("discs");
     std::array<int, 2> b{};
@@ -74,6 +87,9 @@ void read_clusters_file(const std::string& path, int first_disc, int file_discs,
     }
     const int ca = s.discs[static_cast<std::size_t>(b[0])].cluster, cb = s.discs[static_cast<std::size_t>(b[1])].cluster;
     if (b[0] == b[1] || ca < 0 || ca != cb) t.refuse("discs", "a bond joins two different discs of one cluster");
+    if (!bonded.insert({std::min(b[0], b[1]), std::max(b[0], b[1])}).second)
+      t.refuse("discs", "repeats the bond between discs " + std::to_string(b[0] - first_disc) + " and " + std::to_string(b[1] - first_disc) +
+                            " (a second spring would double its stiffness)");
     s.bonds.push_back(b);
     s.bond_rest_length.push_back(t.number("rest_length_m", Range::positive()));
     s.bond_xi.push_back(t.number("tangential_m", 0.0, Range::any()));

@@ -22,6 +22,9 @@ struct DiscSpec {
 
 struct Scene {
   std::string file, name;
+  // Every file the run reads (the scene first, then discs, clusters and contacts files and reference
+  // tables), as the loader opened them; a checkpoint records their hashes (run/run_inputs.hpp).
+  std::vector<std::string> input_files;
   // [time]
   double dt_fraction = 0;      // of dt_crit; 0 when dt_s is given
   double dt_given = 0;         // s; 0 when dt_fraction is given

@@ -167,7 +167,9 @@ void derive_time_step(Scene& s, long time_line) {
   s.steps = static_cast<long>(std::max(1.0, steps));
   if (s.output_interval == 0) s.output_interval = std::max(1L, s.steps / 1000);
   // checkpoints are taken at output rows: round up to a multiple of the output interval
-  const long every = s.checkpoint_interval > 0 ? s.checkpoint_interval : 20 * s.output_interval;
+  // (default: every 20 rows, but not more often than every 10000 steps: a checkpoint and its fsync cost
+  // milliseconds, a small scene's step microseconds)
+  const long every = s.checkpoint_interval > 0 ? s.checkpoint_interval : std::max(20 * s.output_interval, 10000L);
   s.checkpoint_interval = ((every + s.output_interval - 1) / s.output_interval) * s.output_interval;
 }
 

@@ -2,14 +2,18 @@
 #include <toml.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
 #include "clusters/catalogue.hpp"
+#include "clusters/reference_tables.hpp"
 #include "core/time_step.hpp"
 #include "io/disc_state_csv.hpp"
+#include "io/json.hpp"
 #include "io/text_file.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene.hpp"
@@ -91,6 +95,12 @@ DiscSpec read_disc(TomlTable& t) {
 Wall read_wall(TomlTable& t, const Scene& s, const DiscStateFile& state) {
   Wall w;
   w.name = t.text("name");
+  // the name goes into CSV headers and metadata lines unquoted: letters, digits, '_', '-', '.'
+  if (w.name.empty() || w.name.size() > 64 ||
+      !std::all_of(w.name.begin(), w.name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'; }))
+    t.refuse("name", "a wall name is 1 to 64 characters among letters, digits, '_', '-' and '.' (it names CSV columns)");
+  for (const Wall& other : s.walls)
+    if (other.name == w.name) t.refuse("name", "another wall is named \"" + w.name + "\" already: wall names must be unique");
   const std::string shape = t.text("shape", "flat", {"flat", "sawtooth"});
   if (shape == "flat") {
     w.shape = WallShape::flat;
@@ -186,6 +196,10 @@ std::array<int, 2> read_bond(TomlTable& t, const Scene& s) {
     b[static_cast<std::size_t>(k)] = static_cast<int>(v);
   }
   if (b[0] == b[1]) t.refuse("discs", "a bond needs two different discs");
+  for (std::size_t k = 0; k < s.bonds.size(); ++k)
+    if (std::min(s.bonds[k][0], s.bonds[k][1]) == std::min(b[0], b[1]) && std::max(s.bonds[k][0], s.bonds[k][1]) == std::max(b[0], b[1]))
+      t.refuse("discs", "discs " + std::to_string(b[0]) + " and " + std::to_string(b[1]) +
+                            " are bonded already (by a cluster or an earlier [[bond]], in either order): a second spring would double the bond's stiffness");
   const DiscSpec &a = s.discs[static_cast<std::size_t>(b[0])], &c = s.discs[static_cast<std::size_t>(b[1])];
   double dx = c.x - a.x;
   if (s.periodic_width > 0) dx -= s.periodic_width * std::round(dx / s.periodic_width);
@@ -270,6 +284,21 @@ void read_output(TomlTable& t, Scene& s) {
   t.finish();
 }
 
+// Each requested state time is written at the first step with time >= t - dt/2, as state_t<%.6e>.csv:
+// two times within one step, or with one file name, would give one file.
+void check_state_times(TomlTable& t, const Scene& s) {
+  std::vector<double> times = s.state_times;
+  std::sort(times.begin(), times.end());
+  char a[64], b[64];
+  for (std::size_t k = 1; k < times.size(); ++k) {
+    std::snprintf(a, sizeof a, "%.6e", times[k - 1]);
+    std::snprintf(b, sizeof b, "%.6e", times[k]);
+    if (times[k] - times[k - 1] < s.dt || std::string(a) == b)
+      t.refuse("state_times_s", std::string("the times ") + a + " s and " + b + " s fall within one time step (dt = " + Json::number(s.dt) +
+                                    " s) or one file name: they would write one state");
+  }
+}
+
 void read_stop(TomlTable& t, Scene& s) {
   RestCriterion& r = s.rest;
   r.enabled = t.boolean("at_rest", false);
@@ -300,6 +329,7 @@ Scene load_scene(const std::string& path) {
   const toml::value root = parse_toml(read_text_file(path, kMaxSceneBytes), path);
   Scene s;
   s.file = path;
+  s.input_files.push_back(path);
   TomlTable top(root, "", path);
   if (auto t = top.table("scene")) {
     s.name = t->text("name", std::filesystem::path(path).stem().string());
@@ -329,6 +359,7 @@ Scene load_scene(const std::string& path) {
     };
     try {
       state = read_disc_state(full);
+      s.input_files.push_back(full);
     } catch (const InputError& e) {
       throw asked_by(e, "path");
     }
@@ -337,6 +368,7 @@ Scene load_scene(const std::string& path) {
     if (!clusters_rel.empty()) {
       try {
         read_clusters_file((dir / clusters_rel).string(), first, static_cast<int>(state.discs.size()), s);
+        s.input_files.push_back((dir / clusters_rel).string());
       } catch (const InputError& e) {
         throw asked_by(e, "clusters_path");
       }
@@ -364,6 +396,7 @@ Scene load_scene(const std::string& path) {
   for (auto& b : top.tables("bond")) s.bonds.push_back(read_bond(b, s));
   if (auto d = top.table("damage")) read_damage(*d, s);
   if (s.damage.enabled() && s.clusters.empty()) top.refuse("damage", "damage needs clusters ([[cluster]] tables)");
+  if (s.damage.enabled() && s.damage.mode == clusters::DeclusterMode::table) s.input_files.push_back(clusters::default_table1_path());
 
   if (auto o = top.table("output")) read_output(*o, s);
   if (auto c = top.table("checks")) read_checks(*c, s);
@@ -376,6 +409,7 @@ Scene load_scene(const std::string& path) {
 
   check_scene_geometry(s);
   derive_time_step(s, top.line_of("time"));
+  if (auto o = top.table("output")) check_state_times(*o, s);
   return s;
 }
 

@@ -1,4 +1,5 @@
 #include "sim/simulation.hpp"
+#include "sim/blow_up_rule.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -249,11 +250,8 @@ void Simulation::flag(const std::string& what) {
 
 void Simulation::check_energy() {
   observe();
-  if (ledger.relative_growth() > settings.max_energy_growth) {
-    std::ostringstream m;
-    m << "energy grew: kinetic + elastic is " << ledger.relative_growth() << " times the energy put in";
-    flag(m.str());
-  }
+  const std::string why = blow_up_reason(ledger, walls, settings.max_energy_growth);
+  if (!why.empty()) flag(why);
 }
 
 }  // namespace dem2d
