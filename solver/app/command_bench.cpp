@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -9,6 +10,17 @@
 #include "io/text_file.hpp"
 
 namespace dem2d {
+
+namespace {
+// A whole number in [lo, hi] written in decimal digits; anything else is a usage error (exit code 2).
+long parse_count(const std::string& option, const std::string& text, long lo, long hi) {
+  const bool digits = !text.empty() && text.size() <= 13 && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  const long v = digits ? std::stol(text) : -1;
+  if (!digits || v < lo || v > hi)
+    throw UsageError("bench: " + option + " needs whole numbers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], not '" + text + "'");
+  return v;
+}
+}  // namespace
 
 int command_bench(const std::vector<std::string>& args) {
   std::vector<int> sizes = {700, 2700, 10800};
@@ -24,10 +36,9 @@ int command_bench(const std::vector<std::string>& args) {
       sizes.clear();
       std::stringstream ss(value());
       std::string item;
-      while (std::getline(ss, item, ',')) sizes.push_back(std::stoi(item));
+      while (std::getline(ss, item, ',')) sizes.push_back(static_cast<int>(parse_count(a, item, 1, 100000000)));
     } else if (a == "--steps") {
-      steps = std::stol(value());
-      if (steps < 1) throw UsageError("bench: --steps must be positive");
+      steps = parse_count(a, value(), 1, 1000000000000L);
     } else if (a == "--state") {
       state = value();
     } else if (a == "--json") {

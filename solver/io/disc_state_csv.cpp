@@ -78,8 +78,8 @@ DiscStateFile read_disc_state(const std::string& path) {
     // (range-checked before the casts to int below, which are undefined beyond the int range)
     if (v[8] != std::floor(v[8]) || v[8] < -1 || v[8] > 2147483647.0)
       throw InputError(path, ln, "cluster", "must be -1 or a cluster index");
-    if (v[10] != std::floor(v[10]) || std::fabs(v[10]) > 2147483647.0)
-      throw InputError(path, ln, "x_image", "must be an integer (within +-2147483647)");
+    if (v[10] != std::floor(v[10]) || std::fabs(v[10]) > 1e9)  // seam crossings add to it: far from the int limit
+      throw InputError(path, ln, "x_image", "must be an integer (within +-1e9)");
     DiscSpec d;
     d.x = v[1]; d.y = v[2]; d.theta = v[3]; d.vx = v[4]; d.vy = v[5]; d.omega = v[6]; d.radius = v[7];
     d.cluster = static_cast<int>(v[8]);

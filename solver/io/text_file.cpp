@@ -1,6 +1,7 @@
 #include "io/text_file.hpp"
 
 #include <fcntl.h>
+#include <filesystem>
 #include <unistd.h>
 
 #include <cerrno>
@@ -37,6 +38,8 @@ long line_of(const std::string& s, std::size_t pos) {
 }  // namespace
 
 std::string read_text_file(const std::string& path, std::size_t max_bytes) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "", "is a folder, not a file");
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(path, 0, "", std::string("cannot open the file: ") + std::strerror(errno));
   const auto size = static_cast<std::size_t>(in.tellg());

@@ -5,6 +5,7 @@
 #include "io/clusters_file.hpp"
 #include "io/disc_state_csv.hpp"
 #include "io/json.hpp"
+#include "run/timeseries.hpp"
 
 namespace dem2d {
 
@@ -12,7 +13,7 @@ namespace {
 // the metadata lines of a state file: what a later scene reads back (walls' positions: point_from_discs_file)
 std::map<std::string, std::string> state_meta(const Simulation& sim, const Scene& s) {
   std::map<std::string, std::string> m;
-  m["scene"] = s.file;
+  m["scene"] = comment_text(s.file);
   m["step"] = std::to_string(sim.step_count());
   m["time_s"] = Json::number(sim.time());
   m["periodic_width_m"] = Json::number(s.periodic_width);

@@ -40,4 +40,10 @@ std::string e6(double v) {
 
 std::string count(long long v) { return std::to_string(v); }
 
+std::string comment_text(std::string text) {
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return text;
+}
+
 }  // namespace dem2d

@@ -24,4 +24,7 @@ std::string g12(double v);
 std::string e6(double v);
 std::string count(long long v);
 
+// Text for a "# ..." comment line: control characters (a newline in a path) become '?'.
+std::string comment_text(std::string text);
+
 }  // namespace dem2d

@@ -89,7 +89,7 @@ InitialSizes initial_sizes(const Simulation& sim) {
 }
 
 std::string timeseries_preamble(const Scene& s) {
-  return "# dem2d time series: " + s.file + "\n# units: time s, energies J, forces N, displacements m" +
+  return "# dem2d time series: " + comment_text(s.file) + "\n# units: time s, energies J, forces N, displacements m" +
          (s.energy_audit ? "; energy_residual_rel = (kinetic + elastic + dissipated - initial - external) / (|initial| + |external|)\n"
                          : "; no energy audit ([output] energy_audit = false)\n");
 }

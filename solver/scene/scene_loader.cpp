@@ -29,6 +29,8 @@ namespace dem2d {
 namespace {
 
 constexpr std::size_t kMaxSceneBytes = 4u << 20;  // 4 MiB
+// catalogue clusters scaled from their 0.3 mm discs (Table 2) to between 0.3 nm and 300 m
+const Range kSizeScale = Range::closed(1e-6, 1e6);
 
 ContactLaw read_law(TomlTable& t, const ContactLaw& fallback) {
   ContactLaw law;
@@ -151,7 +153,7 @@ Wall read_wall(TomlTable& t, const Scene& s, const DiscStateFile& state) {
       t.refuse("tooth_period_m", m.str());
     }
     if (whole > 1e6)  // tooth features are numbered per tooth; far beyond any meaningful roughness
-      t.refuse("tooth_period_m", "gives " + std::to_string(static_cast<long long>(whole)) + " teeth across the periodic width; at most 1e6 are supported");
+      t.refuse("tooth_period_m", "gives " + Json::number(whole) + " teeth across the periodic width; at most 1e6 are supported");
     w.teeth = static_cast<int>(whole);
     w.period = s.periodic_width / whole;
     w.height = 0.5 * w.period * std::tan(angle * M_PI / 180.0);
@@ -220,8 +222,8 @@ void read_cluster(TomlTable& t, Scene& s, double default_scale) {
     t.refuse("type", "\"" + type + "\" is not a cluster type; known: " + names);
   }
   const double x = t.number("x_m", Range::any()), y = t.number("y_m", Range::any());
-  const double angle = t.number("angle_deg", 0.0, Range::any()) * M_PI / 180.0;
-  const double scale = t.number("size_scale", default_scale, Range::positive());
+  const double angle = t.number("angle_deg", 0.0, Range::closed(-3.6e5, 3.6e5)) * M_PI / 180.0;
+  const double scale = t.number("size_scale", default_scale, kSizeScale);
   const double vx = t.number("vx_m_s", 0.0, Range::any()), vy = t.number("vy_m_s", 0.0, Range::any());
   const double om = t.number("omega_rad_s", 0.0, Range::any());
   t.finish();
@@ -247,7 +249,7 @@ void read_sample(TomlTable& t, Scene& s, double default_scale) {
   spec.x1 = region[2];
   spec.y1 = region[3];
   spec.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0, 4294967295L));
-  spec.size_scale = t.number("size_scale", default_scale, Range::positive());
+  spec.size_scale = t.number("size_scale", default_scale, kSizeScale);
   spec.max_attempts = t.integer("max_attempts", 10000, 1, 100000000);
   t.finish();
   try {
@@ -297,6 +299,34 @@ void check_state_times(TomlTable& t, const Scene& s) {
       t.refuse("state_times_s", std::string("the times ") + a + " s and " + b + " s fall within one time step (dt = " + Json::number(s.dt) +
                                     " s) or one file name: they would write one state");
   }
+}
+
+// m = density pi r^2 t and I = m r^2 / 2 of every disc, and their total, must be positive and finite
+// (density_kg_m3 = 1e308 would overflow them).
+void check_masses(TomlTable& top, const Scene& s) {
+  double total = 0;
+  for (std::size_t k = 0; k < s.discs.size(); ++k) {
+    const double r = s.discs[k].radius, m = s.density * M_PI * r * r * s.thickness, inertia = 0.5 * m * r * r;
+    total += m;
+    if (!(m > 0 && inertia > 0 && std::isfinite(inertia) && std::isfinite(total)))
+      top.table("material")->refuse("density_kg_m3", "gives disc " + std::to_string(k) + " (radius " + Json::number(r) +
+                                                         " m) a mass or moment of inertia that is zero or beyond the range of a double, or a total mass beyond it");
+  }
+}
+
+// The neighbour grid's cells are at least 2 r_max + skin wide and cover the discs' extent: refuse an
+// extent whose cell count overflows (discs 1e15 m apart), before any grid is allocated.
+void check_grid_extent(TomlTable& top, const Scene& s) {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, rmax = 0;
+  for (const DiscSpec& d : s.discs) {
+    x0 = std::min(x0, d.x), x1 = std::max(x1, d.x), y0 = std::min(y0, d.y), y1 = std::max(y1, d.y);
+    rmax = std::max(rmax, d.radius);
+  }
+  const double cell = 2 * rmax + s.skin, width = s.periodic_width > 0 ? s.periodic_width : x1 - x0;
+  const double cells = (width / cell + 1) * ((y1 - y0) / cell + 1);
+  if (!(cells <= 1e9))
+    top.refuse("disc", "the discs span " + Json::number(width) + " m x " + Json::number(y1 - y0) + " m: " + Json::number(cells) +
+                           " cells of the neighbour grid (cells of 2 r_max + skin = " + Json::number(cell) + " m); at most 1e9 are supported");
 }
 
 void read_stop(TomlTable& t, Scene& s) {
@@ -381,12 +411,13 @@ Scene load_scene(const std::string& path) {
   }
   double default_scale = 1.0;
   if (auto cs = top.table("clusters")) {
-    default_scale = cs->number("size_scale", 1.0, Range::positive());
+    default_scale = cs->number("size_scale", 1.0, kSizeScale);
     cs->finish();
   }
   for (auto& c : top.tables("cluster")) read_cluster(c, s, default_scale);
   for (auto& g : top.tables("sample")) read_sample(g, s, default_scale);
   if (s.discs.empty()) top.refuse("disc", "the scene has no discs: give [[disc]], [[cluster]] or [[sample]] tables or a [discs_file]");
+  check_masses(top, s);
   for (auto& w : top.tables("wall")) s.walls.push_back(read_wall(w, s, state));
   s.bond_law = s.disc_law;
   if (auto bm = top.table("bond_material")) {
@@ -405,6 +436,7 @@ Scene load_scene(const std::string& path) {
   for (const auto& d : s.discs) rmin = std::min(rmin, d.radius);
   if (auto nb = top.table("neighbours")) read_neighbours(*nb, s, rmin);
   else s.skin = 0.5 * rmin;
+  check_grid_extent(top, s);
   top.finish();
 
   check_scene_geometry(s);

@@ -94,6 +94,8 @@ double TomlTable::as_number(const std::string& key, const toml::value& v) const 
   else if (v.is_integer()) x = static_cast<double>(v.as_integer());
   else refuse(key, std::string("must be a number, not ") + type_name(v));
   if (!std::isfinite(x)) refuse(key, "must be a finite number, not " + fmt(x));
+  // toml11 reads a literal beyond the double range (1e309) as the largest double
+  if (std::fabs(x) == std::numeric_limits<double>::max()) refuse(key, "is beyond the range of a double (a literal such as 1e309)");
   return x;
 }
 

@@ -30,6 +30,7 @@ point_m = [0.0, -0.01]
 normal = [0.0, 1.0]
 [output]
 interval_steps = 20
+checkpoint_interval_steps = 200
 TOML
 python3 - "$tmp/in/discs.csv" <<'PY'
 import sys
