@@ -2,15 +2,19 @@
 #include <toml.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
 #include "clusters/catalogue.hpp"
+#include "clusters/reference_tables.hpp"
 #include "core/time_step.hpp"
 #include "io/contacts_csv.hpp"
 #include "io/disc_state_csv.hpp"
+#include "io/json.hpp"
 #include "io/text_file.hpp"
 #include "scene/glue.hpp"
 #include "scene/input_error.hpp"
@@ -28,6 +32,8 @@ namespace dem2d {
 namespace {
 
 constexpr std::size_t kMaxSceneBytes = 4u << 20;  // 4 MiB
+// catalogue clusters scaled from their 0.3 mm discs (Table 2) to between 0.3 nm and 300 m
+const Range kSizeScale = Range::closed(1e-6, 1e6);
 
 ContactLaw read_law(TomlTable& t, const ContactLaw& fallback) {
   ContactLaw law;
@@ -94,6 +100,12 @@ DiscSpec read_disc(TomlTable& t) {
 Wall read_wall(TomlTable& t, const Scene& s, const DiscStateFile& state) {
   Wall w;
   w.name = t.text("name");
+  // the name goes into CSV headers and metadata lines unquoted: letters, digits, '_', '-', '.'
+  if (w.name.empty() || w.name.size() > 64 ||
+      !std::all_of(w.name.begin(), w.name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'; }))
+    t.refuse("name", "a wall name is 1 to 64 characters among letters, digits, '_', '-' and '.' (it names CSV columns)");
+  for (const Wall& other : s.walls)
+    if (other.name == w.name) t.refuse("name", "another wall is named \"" + w.name + "\" already: wall names must be unique");
   const std::string shape = t.text("shape", "flat", {"flat", "sawtooth"});
   if (shape == "flat") {
     w.shape = WallShape::flat;
@@ -144,7 +156,7 @@ Wall read_wall(TomlTable& t, const Scene& s, const DiscStateFile& state) {
       t.refuse("tooth_period_m", m.str());
     }
     if (whole > 1e6)  // tooth features are numbered per tooth; far beyond any meaningful roughness
-      t.refuse("tooth_period_m", "gives " + std::to_string(static_cast<long long>(whole)) + " teeth across the periodic width; at most 1e6 are supported");
+      t.refuse("tooth_period_m", "gives " + Json::number(whole) + " teeth across the periodic width; at most 1e6 are supported");
     w.teeth = static_cast<int>(whole);
     w.period = s.periodic_width / whole;
     w.height = 0.5 * w.period * std::tan(angle * M_PI / 180.0);
@@ -192,6 +204,10 @@ std::array<int, 2> read_bond(TomlTable& t, const Scene& s) {
     b[static_cast<std::size_t>(k)] = static_cast<int>(v);
   }
   if (b[0] == b[1]) t.refuse("discs", "a bond needs two different discs");
+  for (std::size_t k = 0; k < s.bonds.size(); ++k)
+    if (std::min(s.bonds[k][0], s.bonds[k][1]) == std::min(b[0], b[1]) && std::max(s.bonds[k][0], s.bonds[k][1]) == std::max(b[0], b[1]))
+      t.refuse("discs", "discs " + std::to_string(b[0]) + " and " + std::to_string(b[1]) +
+                            " are bonded already (by a cluster or an earlier [[bond]], in either order): a second spring would double the bond's stiffness");
   const DiscSpec &a = s.discs[static_cast<std::size_t>(b[0])], &c = s.discs[static_cast<std::size_t>(b[1])];
   double dx = c.x - a.x;
   if (s.periodic_width > 0) dx -= s.periodic_width * std::round(dx / s.periodic_width);
@@ -212,8 +228,8 @@ void read_cluster(TomlTable& t, Scene& s, double default_scale) {
     t.refuse("type", "\"" + type + "\" is not a cluster type; known: " + names);
   }
   const double x = t.number("x_m", Range::any()), y = t.number("y_m", Range::any());
-  const double angle = t.number("angle_deg", 0.0, Range::any()) * M_PI / 180.0;
-  const double scale = t.number("size_scale", default_scale, Range::positive());
+  const double angle = t.number("angle_deg", 0.0, Range::closed(-3.6e5, 3.6e5)) * M_PI / 180.0;
+  const double scale = t.number("size_scale", default_scale, kSizeScale);
   const double vx = t.number("vx_m_s", 0.0, Range::any()), vy = t.number("vy_m_s", 0.0, Range::any());
   const double om = t.number("omega_rad_s", 0.0, Range::any());
   t.finish();
@@ -239,7 +255,7 @@ void read_sample(TomlTable& t, Scene& s, double default_scale) {
   spec.x1 = region[2];
   spec.y1 = region[3];
   spec.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0, 4294967295L));
-  spec.size_scale = t.number("size_scale", default_scale, Range::positive());
+  spec.size_scale = t.number("size_scale", default_scale, kSizeScale);
   spec.max_attempts = t.integer("max_attempts", 10000, 1, 100000000);
   t.finish();
   try {
@@ -275,6 +291,49 @@ void read_output(TomlTable& t, Scene& s) {
   s.checkpoint_interval = t.integer("checkpoint_interval_steps", 0, 1, 1000000000000L);
   s.contacts_output = t.boolean("contacts", true);
   t.finish();
+}
+
+// Each requested state time is written at the first step with time >= t - dt/2, as state_t<%.6e>.csv:
+// two times within one step, or with one file name, would give one file.
+void check_state_times(TomlTable& t, const Scene& s) {
+  std::vector<double> times = s.state_times;
+  std::sort(times.begin(), times.end());
+  char a[64], b[64];
+  for (std::size_t k = 1; k < times.size(); ++k) {
+    std::snprintf(a, sizeof a, "%.6e", times[k - 1]);
+    std::snprintf(b, sizeof b, "%.6e", times[k]);
+    if (times[k] - times[k - 1] < s.dt || std::string(a) == b)
+      t.refuse("state_times_s", std::string("the times ") + a + " s and " + b + " s fall within one time step (dt = " + Json::number(s.dt) +
+                                    " s) or one file name: they would write one state");
+  }
+}
+
+// m = density pi r^2 t and I = m r^2 / 2 of every disc, and their total, must be positive and finite
+// (density_kg_m3 = 1e308 would overflow them).
+void check_masses(TomlTable& top, const Scene& s) {
+  double total = 0;
+  for (std::size_t k = 0; k < s.discs.size(); ++k) {
+    const double r = s.discs[k].radius, m = s.density * M_PI * r * r * s.thickness, inertia = 0.5 * m * r * r;
+    total += m;
+    if (!(m > 0 && inertia > 0 && std::isfinite(inertia) && std::isfinite(total)))
+      top.table("material")->refuse("density_kg_m3", "gives disc " + std::to_string(k) + " (radius " + Json::number(r) +
+                                                         " m) a mass or moment of inertia that is zero or beyond the range of a double, or a total mass beyond it");
+  }
+}
+
+// The neighbour grid's cells are at least 2 r_max + skin wide and cover the discs' extent: refuse an
+// extent whose cell count overflows (discs 1e15 m apart), before any grid is allocated.
+void check_grid_extent(TomlTable& top, const Scene& s) {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, rmax = 0;
+  for (const DiscSpec& d : s.discs) {
+    x0 = std::min(x0, d.x), x1 = std::max(x1, d.x), y0 = std::min(y0, d.y), y1 = std::max(y1, d.y);
+    rmax = std::max(rmax, d.radius);
+  }
+  const double cell = 2 * rmax + s.skin, width = s.periodic_width > 0 ? s.periodic_width : x1 - x0;
+  const double cells = (width / cell + 1) * ((y1 - y0) / cell + 1);
+  if (!(cells <= 1e9))
+    top.refuse("disc", "the discs span " + Json::number(width) + " m x " + Json::number(y1 - y0) + " m: " + Json::number(cells) +
+                           " cells of the neighbour grid (cells of 2 r_max + skin = " + Json::number(cell) + " m); at most 1e9 are supported");
 }
 
 void read_stop(TomlTable& t, Scene& s) {
@@ -326,6 +385,7 @@ Scene load_scene(const std::string& path) {
   const toml::value root = parse_toml(read_text_file(path, kMaxSceneBytes), path);
   Scene s;
   s.file = path;
+  s.input_files.push_back(path);
   TomlTable top(root, "", path);
   if (auto t = top.table("scene")) {
     s.name = t->text("name", std::filesystem::path(path).stem().string());
@@ -359,6 +419,7 @@ Scene load_scene(const std::string& path) {
     };
     try {
       state = read_disc_state(full);
+      s.input_files.push_back(full);
     } catch (const InputError& e) {
       throw asked_by(e, "path");
     }
@@ -372,6 +433,7 @@ Scene load_scene(const std::string& path) {
     if (!contacts_rel.empty()) {
       try {
         s.contacts = read_contacts_csv((dir / contacts_rel).string());
+        s.input_files.push_back((dir / contacts_rel).string());  // a checkpoint names it when it changes
       } catch (const InputError& e) {
         throw asked_by(e, "contacts_path");
       }
@@ -386,6 +448,7 @@ Scene load_scene(const std::string& path) {
     if (!clusters_rel.empty()) {
       try {
         read_clusters_file((dir / clusters_rel).string(), first, static_cast<int>(state.discs.size()), s);
+        s.input_files.push_back((dir / clusters_rel).string());
       } catch (const InputError& e) {
         throw asked_by(e, "clusters_path");
       }
@@ -398,7 +461,7 @@ Scene load_scene(const std::string& path) {
   }
   double default_scale = 1.0;
   if (auto cs = top.table("clusters")) {
-    default_scale = cs->number("size_scale", 1.0, Range::positive());
+    default_scale = cs->number("size_scale", 1.0, kSizeScale);
     cs->finish();
   }
   for (auto& c : top.tables("cluster")) read_cluster(c, s, default_scale);
@@ -407,6 +470,7 @@ Scene load_scene(const std::string& path) {
   if (s.has_contacts && static_cast<int>(s.discs.size()) != contacts_discs)
     throw InputError(path, contacts_line, "discs_file.contacts_path",
                      "a contact history continues the discs file's own discs: the scene may have no other discs ([[disc]], [[cluster]], [[sample]])");
+  check_masses(top, s);
   for (auto& w : top.tables("wall")) s.walls.push_back(read_wall(w, s, state));
   s.bond_law = s.disc_law;
   if (auto bm = top.table("bond_material")) {
@@ -416,6 +480,7 @@ Scene load_scene(const std::string& path) {
   for (auto& b : top.tables("bond")) s.bonds.push_back(read_bond(b, s));
   if (auto d = top.table("damage")) read_damage(*d, s);
   if (s.damage.enabled() && s.clusters.empty()) top.refuse("damage", "damage needs clusters ([[cluster]] tables)");
+  if (s.damage.enabled() && s.damage.mode == clusters::DeclusterMode::table) s.input_files.push_back(clusters::default_table1_path());
 
   if (auto o = top.table("output")) read_output(*o, s);
   if (auto c = top.table("checks")) read_checks(*c, s);
@@ -424,10 +489,12 @@ Scene load_scene(const std::string& path) {
   for (const auto& d : s.discs) rmin = std::min(rmin, d.radius);
   if (auto nb = top.table("neighbours")) read_neighbours(*nb, s, rmin);
   else s.skin = 0.5 * rmin;
+  check_grid_extent(top, s);
   top.finish();
 
   check_scene_geometry(s);
   derive_time_step(s, top.line_of("time"));
+  if (auto o = top.table("output")) check_state_times(*o, s);
   return s;
 }
 
