@@ -1,19 +1,86 @@
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
 
 #include "app/commands.hpp"
 #include "bench/bench_scene.hpp"
+#include "bench/cluster_bench_scene.hpp"
 #include "io/disc_state_csv.hpp"
 #include "io/json.hpp"
 #include "io/text_file.hpp"
 
 namespace dem2d {
 
+namespace {
+
+struct BenchEntry {
+  std::string scene;  // "discs" or "clusters-C5A"
+  double width = 0;
+  std::size_t bonds = 0, clusters = 0;  // at the start of the timing
+  bench::BenchTiming kernel, audited;
+};
+
+// The same steps from the same state twice: the kernel alone (no energy audit, as LAMMPS's
+// gran/hooke/history runs) and with the audit's dissipation bookkeeping (every scene's default).
+BenchEntry time_both(const std::string& scene, Simulation& sim, long steps) {
+  BenchEntry e;
+  e.scene = scene;
+  e.width = sim.settings.periodic_width;
+  e.bonds = sim.bonds.size();
+  e.clusters = sim.clusters.alive_count();
+  Simulation audited = sim;
+  sim.settings.energy_audit = false;
+  audited.settings.energy_audit = true;
+  e.kernel = bench::time_steps(sim, steps);
+  e.audited = bench::time_steps(audited, steps);
+  const bench::BenchTiming& t = e.kernel;
+  std::printf("%-12s N = %6d  width = %5.2f mm  steps = %ld  cpu = %.3f s  particle-steps/s = %.2f M (with energy audit %.2f M)  "
+              "contacts/disc = %.2f  listed pairs/disc = %.2f  rebuilds = %ld\n",
+              scene.c_str(), t.discs, e.width * 1e3, t.steps, t.cpu_s, t.particle_steps_per_s / 1e6, e.audited.particle_steps_per_s / 1e6,
+              t.contacts_per_disc, t.listed_pairs_per_disc, t.rebuilds);
+  std::fflush(stdout);
+  return e;
+}
+
+void write_bench_state(const std::string& dir, const Simulation& sim, const bench::BenchSpec& spec) {
+  std::filesystem::create_directories(dir);
+  std::map<std::string, std::string> meta;
+  meta["periodic_width_m"] = Json::number(spec.width);
+  meta["wall bottom y_m"] = Json::number(sim.walls[0].oy);
+  meta["wall top y_m"] = Json::number(sim.walls[1].oy);
+  meta["bench"] = "dem2d bench settled and sheared packing; law kn = kt = 1.2e6 N/m, mu = 0.4, zeta = 0.05, rho 2650, t 1 mm";
+  const std::string path = (std::filesystem::path(dir) / ("bench_state_N" + std::to_string(spec.discs) + ".csv")).string();
+  write_file_atomic(path, disc_state_csv(sim, meta));
+  std::fprintf(stderr, "bench: settled state written to %s\n", path.c_str());
+}
+
+// The clusters-C5A scene's preparation folder: DIR/clusters-C5A with --write-state DIR, else a
+// temporary folder removed afterwards.
+Simulation cluster_scene(const bench::ClusterBenchSpec& spec, const std::string& write_state) {
+  namespace fs = std::filesystem;
+  if (!write_state.empty()) return bench::prepare_cluster_bench(spec, (fs::path(write_state) / "clusters-C5A").string(), true);
+  const fs::path tmp = fs::temp_directory_path() / ("dem2d-bench-" + std::to_string(::getpid()));
+  struct Remove {
+    fs::path p;
+    ~Remove() {
+      std::error_code ec;
+      fs::remove_all(p, ec);
+    }
+  } remove{tmp};
+  return bench::prepare_cluster_bench(spec, tmp.string(), true);
+}
+
+}  // namespace
+
 int command_bench(const std::vector<std::string>& args) {
   std::vector<int> sizes = {700, 2700, 10800};
   long steps = 20000;
   std::string state, json_path, write_state;
+  bool discs = true, clusters = true;
+  bench::ClusterBenchSpec cluster_spec;
   for (std::size_t k = 0; k < args.size(); ++k) {
     const std::string& a = args[k];
     auto value = [&]() -> std::string {
@@ -28,6 +95,18 @@ int command_bench(const std::vector<std::string>& args) {
     } else if (a == "--steps") {
       steps = std::stol(value());
       if (steps < 1) throw UsageError("bench: --steps must be positive");
+    } else if (a == "--scenes") {
+      discs = clusters = false;
+      std::stringstream ss(value());
+      std::string item;
+      while (std::getline(ss, item, ',')) {
+        if (item == "discs") discs = true;
+        else if (item == "clusters-C5A") clusters = true;
+        else throw UsageError("bench: --scenes: unknown scene '" + item + "' (known: discs, clusters-C5A)");
+      }
+    } else if (a == "--cluster-grains") {
+      cluster_spec.grains = std::stoi(value());
+      if (cluster_spec.grains < 10) throw UsageError("bench: --cluster-grains must be at least 10");
     } else if (a == "--state") {
       state = value();
     } else if (a == "--json") {
@@ -38,10 +117,9 @@ int command_bench(const std::vector<std::string>& args) {
       throw UsageError("bench: unexpected argument '" + a + "'");
     }
   }
-  std::vector<bench::BenchTiming> results, audited_results;
-  std::vector<double> widths;
+  std::vector<BenchEntry> entries;
   if (!state.empty()) sizes = {0};
-  for (int n : sizes) {
+  for (int n : discs ? sizes : std::vector<int>{}) {
     bench::BenchSpec spec;
     Simulation sim;
     if (!state.empty()) {
@@ -51,42 +129,37 @@ int command_bench(const std::vector<std::string>& args) {
       spec.discs = n;
       spec.width = bench::bench_width(n);
       sim = bench::prepare_bench_packing(spec, true);
-      if (!write_state.empty()) {
-        std::filesystem::create_directories(write_state);
-        std::map<std::string, std::string> meta;
-        meta["periodic_width_m"] = Json::number(spec.width);
-        meta["wall bottom y_m"] = Json::number(sim.walls[0].oy);
-        meta["wall top y_m"] = Json::number(sim.walls[1].oy);
-        meta["bench"] = "dem2d bench settled and sheared packing; law kn = kt = 1.2e6 N/m, mu = 0.4, zeta = 0.05, rho 2650, t 1 mm";
-        const std::string path = (std::filesystem::path(write_state) / ("bench_state_N" + std::to_string(n) + ".csv")).string();
-        write_file_atomic(path, disc_state_csv(sim, meta));
-        std::fprintf(stderr, "bench: settled state written to %s\n", path.c_str());
-      }
+      if (!write_state.empty()) write_bench_state(write_state, sim, spec);
     }
-    // The same steps from the same state twice: the kernel alone (no energy audit, as LAMMPS's
-    // gran/hooke/history runs) and with the audit's dissipation bookkeeping (every scene's default).
-    Simulation audited = sim;
-    sim.settings.energy_audit = false;
-    audited.settings.energy_audit = true;
-    const bench::BenchTiming t = bench::time_steps(sim, steps);
-    const bench::BenchTiming ta = bench::time_steps(audited, steps);
-    std::printf("N = %6d  width = %5.2f mm  steps = %ld  cpu = %.3f s  particle-steps/s = %.2f M (with energy audit %.2f M)  "
-                "contacts/disc = %.2f  listed pairs/disc = %.2f  rebuilds = %ld\n",
-                t.discs, sim.settings.periodic_width * 1e3, t.steps, t.cpu_s, t.particle_steps_per_s / 1e6,
-                ta.particle_steps_per_s / 1e6, t.contacts_per_disc, t.listed_pairs_per_disc, t.rebuilds);
-    std::fflush(stdout);
-    results.push_back(t);
-    audited_results.push_back(ta);
-    widths.push_back(sim.settings.periodic_width);
+    entries.push_back(time_both("discs", sim, steps));
   }
   Json j;
-  j.begin_object().field("benchmark", "dem2d bench").begin_array("results");
-  for (std::size_t k = 0; k < results.size(); ++k) {
-    const auto& t = results[k];
-    j.begin_object().field("discs", t.discs).field("width_m", widths[k]).field("steps", t.steps).field("cpu_s", t.cpu_s);
+  j.begin_object().field("benchmark", "dem2d bench");
+  if (clusters) {
+    Simulation sim = cluster_scene(cluster_spec, write_state);
+    entries.push_back(time_both("clusters-C5A", sim, steps));
+    // the cluster scene against the plain-disc kernel at the nearest N of the same run
+    const BenchEntry& c = entries.back();
+    const BenchEntry* nearest = nullptr;
+    for (const BenchEntry& e : entries)
+      if (e.scene == "discs" && (!nearest || std::abs(e.kernel.discs - c.kernel.discs) < std::abs(nearest->kernel.discs - c.kernel.discs))) nearest = &e;
+    if (nearest) {
+      const double r = c.kernel.particle_steps_per_s / nearest->kernel.particle_steps_per_s;
+      const double ra = c.audited.particle_steps_per_s / nearest->audited.particle_steps_per_s;
+      std::printf("clusters-C5A / discs at N = %d: particle-steps/s ratio %.3f (with energy audit %.3f)\n", nearest->kernel.discs, r, ra);
+      j.begin_object("cluster_to_disc_ratio").field("scene", c.scene).field("discs", c.kernel.discs).field("reference_scene", "discs");
+      j.field("reference_discs", nearest->kernel.discs).field("particle_steps_per_s_ratio", r).field("particle_steps_per_s_ratio_with_energy_audit", ra);
+      j.end_object();
+    }
+  }
+  j.begin_array("results");
+  for (const BenchEntry& e : entries) {
+    const auto& t = e.kernel;
+    j.begin_object().field("scene", e.scene).field("discs", t.discs).field("width_m", e.width).field("steps", t.steps).field("cpu_s", t.cpu_s);
     j.field("particle_steps_per_s", t.particle_steps_per_s).field("contacts_per_disc", t.contacts_per_disc);
-    j.field("particle_steps_per_s_with_energy_audit", audited_results[k].particle_steps_per_s).field("cpu_s_with_energy_audit", audited_results[k].cpu_s);
-    j.field("neighbour_rebuilds", t.rebuilds).field("listed_pairs_per_disc", t.listed_pairs_per_disc).end_object();
+    j.field("particle_steps_per_s_with_energy_audit", e.audited.particle_steps_per_s).field("cpu_s_with_energy_audit", e.audited.cpu_s);
+    j.field("neighbour_rebuilds", t.rebuilds).field("listed_pairs_per_disc", t.listed_pairs_per_disc);
+    j.field("bonds", static_cast<long>(e.bonds)).field("clusters", static_cast<long>(e.clusters)).end_object();
   }
   j.end_array().end_object();
   std::fputs(j.str().c_str(), stdout);
