@@ -52,9 +52,11 @@ campaign: build
 	@SCENES=$(SCENES) bash workflow/run_campaign.sh $(CAMPAIGN) \
 	  $(if $(PROFILE),--profile $(abspath $(PROFILE)),--cores $(JOBS))
 
-# the paper's case matrix (validation/shear/scenes/paper: 46 runs), resumable; see README "Campaigns"
+# the paper's case matrix (validation/shear/scenes/paper: 46 runs), resumable; see README "Campaigns";
+# ends with the campaign's total CPU time and particle-steps (workflow/summarize.py --totals)
 paper:
-	@$(MAKE) --no-print-directory campaign CAMPAIGN=paper
+	@$(MAKE) --no-print-directory campaign CAMPAIGN=paper; status=$$?; \
+	  python3 workflow/summarize.py --totals runs/paper/campaign_summary.json || status=1; exit $$status
 
 # a report of the paper campaign alone (after make paper): reports/paper/index.html
 paper-report:

@@ -49,6 +49,10 @@ foreach(name test_failures test_kill_resume)
 endforeach()
 set_tests_properties(workflow.test_failures PROPERTIES LABELS "workflow" TIMEOUT 300)
 set_tests_properties(workflow.test_kill_resume PROPERTIES LABELS "workflow;slow" TIMEOUT 600)
+# the campaign totals (CPU time, particle-steps) that make paper prints, on a hand-made campaign
+add_test(NAME workflow.summarize_totals
+         COMMAND python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/workflow -p "test_summarize*.py")
+set_tests_properties(workflow.summarize_totals PROPERTIES LABELS "workflow;fast" TIMEOUT 60)
 
 # The hostile-input corpus (tests/bad_input/cases.tsv): exit code 2, file:line:key:reason, nothing written.
 add_subdirectory(bad_input)

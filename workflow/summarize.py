@@ -2,10 +2,14 @@
 """Collects the outcome and provenance of every case of a campaign into campaign_summary.json.
 
   summarize.py --scenes SCENES --runs RUNS --campaign C --out FILE
+  summarize.py --totals SUMMARY.json      print the campaign's total CPU time and particle-steps
 
 One row per scene of the campaign (the scene folder is the case list), from the case's
-provenance.json (written by run_case.py); a case without one has status "no result" (its job died,
-or the campaign stopped before it). Exit 0 whatever the cases' outcomes: the summary reports them.
+provenance.json (written by run_case.py) and, for its discs and steps, the run's summary.json; a
+case without a provenance.json has status "no result" (its job died, or the campaign stopped before
+it). "totals": the CPU seconds of every case (all its dem2d segments when it was resumed) and the
+particle-steps, discs x steps done, summed over the cases that ran. Exit 0 whatever the cases'
+outcomes: the summary reports them.
 """
 import argparse
 import json
@@ -45,6 +49,8 @@ def row(runs, campaign, case):
         return {"case": case, "status": "no result", "reason": "no provenance.json: the job died or was not reached"}
     solver = prov.get("solver", {})
     segments = prov.get("segments", [])
+    run = read_json(Path(runs) / campaign / case / "summary.json") or {}
+    discs, steps = run.get("discs"), run.get("steps_done")
     return {"case": case, "status": prov["status"], "reason": prov.get("reason", ""),
             "scene": prov["scene"], "scene_sha256": prov["scene_sha256"], "seed": seed_of(runs, prov),
             "starts_from": prov.get("starts_from", []),
@@ -53,14 +59,45 @@ def row(runs, campaign, case):
             "host": prov.get("host", ""), "slurm_job_id": prov.get("slurm_job_id", ""),
             "wall_s": prov.get("wall_s"), "cpu_s": prov.get("cpu_s"),
             "cpu_s_all_segments": prov.get("cpu_s_all_segments"),
+            "discs": discs, "steps_done": steps, "particle_steps": discs * steps if discs is not None and steps is not None else None,
             # attempt: Snakemake's try that recorded the outcome (2 = after the retry); segments: dem2d
             # starts, including resumes after a killed campaign
             "attempt": prov.get("attempt"), "segments": len(segments),
             "resumed": any(s.get("resumed") for s in segments), "finished": prov.get("finished", "")}
 
 
+def case_cpu_s(c):
+    """The case's CPU seconds: every dem2d segment of a resumed run (as workflow/measure_costs.py)."""
+    return max(c.get("cpu_s_all_segments") or 0, c.get("cpu_s") or 0)
+
+
+def totals(cases):
+    ran = [c for c in cases if c["status"] != "no result"]
+    return {"cases": len(ran), "cpu_s": round(sum(case_cpu_s(c) for c in ran), 3),
+            "particle_steps": sum(c.get("particle_steps") or 0 for c in ran),
+            "cases_without_steps": [c["case"] for c in ran if c.get("particle_steps") is None]}
+
+
+def totals_text(summary):
+    t = summary.get("totals") or totals(summary["cases"])
+    text = (f"campaign {summary['campaign']}: total CPU {t['cpu_s']:.1f} s ({t['cpu_s'] / 60:.1f} CPU-minutes) over {t['cases']} cases; "
+            f"{t['particle_steps']:.3e} particle-steps (discs x steps, summed over the cases)")
+    if t["cpu_s"] > 0 and t["particle_steps"] > 0:
+        text += f", {t['particle_steps'] / t['cpu_s'] / 1e6:.1f} M particle-steps per CPU-second"
+    if t["cases_without_steps"]:
+        text += f" ({len(t['cases_without_steps'])} cases without a summary.json: {', '.join(t['cases_without_steps'])})"
+    return text
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    if len(sys.argv) == 3 and sys.argv[1] == "--totals":
+        summary = read_json(sys.argv[2])
+        if summary is None:
+            print(f"summarize: no campaign summary {sys.argv[2]}", file=sys.stderr)
+            return 1
+        print(totals_text(summary))
+        return 0
     for name in ("scenes", "runs", "campaign", "out"):
         ap.add_argument("--" + name, required=True)
     a = ap.parse_args()
@@ -69,7 +106,7 @@ def main():
     for c in cases:
         counts[c["status"]] = counts.get(c["status"], 0) + 1
     summary = {"campaign": a.campaign, "scenes": str(Path(a.scenes) / a.campaign), "runs": str(Path(a.runs) / a.campaign),
-               "written": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "counts": counts, "cases": cases}
+               "written": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "counts": counts, "totals": totals(cases), "cases": cases}
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(out.name + ".tmp")
