@@ -23,19 +23,28 @@ struct BenchEntry {
   bench::BenchTiming kernel, audited;
 };
 
-// The same steps from the same state twice: the kernel alone (no energy audit, as LAMMPS's
+// The best (least CPU) of `repeats` timings of the same steps from the same state.
+bench::BenchTiming best_of(const Simulation& state, bool energy_audit, long steps, int repeats) {
+  bench::BenchTiming best;
+  for (int r = 0; r < repeats; ++r) {
+    Simulation sim = state;
+    sim.settings.energy_audit = energy_audit;
+    const bench::BenchTiming t = bench::time_steps(sim, steps);
+    if (r == 0 || t.cpu_s < best.cpu_s) best = t;
+  }
+  return best;
+}
+
+// The same steps from the same state: the kernel alone (no energy audit, as LAMMPS's
 // gran/hooke/history runs) and with the audit's dissipation bookkeeping (every scene's default).
-BenchEntry time_both(const std::string& scene, Simulation& sim, long steps) {
+BenchEntry time_both(const std::string& scene, const Simulation& sim, long steps, int repeats) {
   BenchEntry e;
   e.scene = scene;
   e.width = sim.settings.periodic_width;
   e.bonds = sim.bonds.size();
   e.clusters = sim.clusters.alive_count();
-  Simulation audited = sim;
-  sim.settings.energy_audit = false;
-  audited.settings.energy_audit = true;
-  e.kernel = bench::time_steps(sim, steps);
-  e.audited = bench::time_steps(audited, steps);
+  e.kernel = best_of(sim, false, steps, repeats);
+  e.audited = best_of(sim, true, steps, repeats);
   const bench::BenchTiming& t = e.kernel;
   std::printf("%-12s N = %6d  width = %5.2f mm  steps = %ld  cpu = %.3f s  particle-steps/s = %.2f M (with energy audit %.2f M)  "
               "contacts/disc = %.2f  listed pairs/disc = %.2f  rebuilds = %ld\n",
@@ -78,6 +87,7 @@ Simulation cluster_scene(const bench::ClusterBenchSpec& spec, const std::string&
 int command_bench(const std::vector<std::string>& args) {
   std::vector<int> sizes = {700, 2700, 10800};
   long steps = 20000;
+  int repeats = 1;
   std::string state, json_path, write_state;
   bool discs = true, clusters = true;
   bench::ClusterBenchSpec cluster_spec;
@@ -95,6 +105,9 @@ int command_bench(const std::vector<std::string>& args) {
     } else if (a == "--steps") {
       steps = std::stol(value());
       if (steps < 1) throw UsageError("bench: --steps must be positive");
+    } else if (a == "--repeats") {
+      repeats = std::stoi(value());
+      if (repeats < 1) throw UsageError("bench: --repeats must be positive");
     } else if (a == "--scenes") {
       discs = clusters = false;
       std::stringstream ss(value());
@@ -131,13 +144,13 @@ int command_bench(const std::vector<std::string>& args) {
       sim = bench::prepare_bench_packing(spec, true);
       if (!write_state.empty()) write_bench_state(write_state, sim, spec);
     }
-    entries.push_back(time_both("discs", sim, steps));
+    entries.push_back(time_both("discs", sim, steps, repeats));
   }
   Json j;
   j.begin_object().field("benchmark", "dem2d bench");
   if (clusters) {
     Simulation sim = cluster_scene(cluster_spec, write_state);
-    entries.push_back(time_both("clusters-C5A", sim, steps));
+    entries.push_back(time_both("clusters-C5A", sim, steps, repeats));
     // the cluster scene against the plain-disc kernel at the nearest N of the same run
     const BenchEntry& c = entries.back();
     const BenchEntry* nearest = nullptr;
@@ -155,7 +168,8 @@ int command_bench(const std::vector<std::string>& args) {
   j.begin_array("results");
   for (const BenchEntry& e : entries) {
     const auto& t = e.kernel;
-    j.begin_object().field("scene", e.scene).field("discs", t.discs).field("width_m", e.width).field("steps", t.steps).field("cpu_s", t.cpu_s);
+    j.begin_object().field("scene", e.scene).field("discs", t.discs).field("width_m", e.width).field("steps", t.steps).field("repeats", repeats)
+        .field("cpu_s", t.cpu_s);
     j.field("particle_steps_per_s", t.particle_steps_per_s).field("contacts_per_disc", t.contacts_per_disc);
     j.field("particle_steps_per_s_with_energy_audit", e.audited.particle_steps_per_s).field("cpu_s_with_energy_audit", e.audited.cpu_s);
     j.field("neighbour_rebuilds", t.rebuilds).field("listed_pairs_per_disc", t.listed_pairs_per_disc);

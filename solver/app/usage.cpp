@@ -21,11 +21,12 @@ const char* kCheck =
     "  Checks a scene file and prints the discs, walls, derived time step and steps; nothing is written.\n"
     "  exit codes: 0 ok, 2 bad input (the message names the file, line, key and reason)\n";
 const char* kBench =
-    "usage: dem2d bench [--n N,...] [--steps S] [--scenes discs,clusters-C5A] [--cluster-grains G]\n"
+    "usage: dem2d bench [--n N,...] [--steps S] [--repeats R] [--scenes discs,clusters-C5A] [--cluster-grains G]\n"
     "                   [--state FILE] [--json FILE] [--write-state DIR]\n"
     "  Throughput benchmark: particle-steps per second of settled packings of N discs (default\n"
     "  700,2700,10800) and of the paper's C5A dense constant-stress damage case (G grains, default 500),\n"
-    "  the kernel alone and with the energy audit, and the cluster-to-disc ratio at the nearest N;\n"
+    "  the kernel alone and with the energy audit (best of R timings from the same state, default 1),\n"
+    "  and the cluster-to-disc ratio at the nearest N;\n"
     "  --state times a given disc-state file, --write-state writes the settled packings and the\n"
     "  cluster scene's prepared sample, --json writes the results.\n";
 const char* kClusters =

@@ -6,7 +6,7 @@ set -u
 dem2d=$1
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-"$dem2d" bench --n 150,300 --steps 300 --cluster-grains 50 --json "$tmp/bench.json" --write-state "$tmp/states" \
+"$dem2d" bench --n 150,300 --steps 300 --repeats 2 --cluster-grains 50 --json "$tmp/bench.json" --write-state "$tmp/states" \
   > "$tmp/out" 2> "$tmp/err" || { cat "$tmp/err"; fail "dem2d bench exit code $?"; }
 grep -q "^clusters-C5A / discs at N = 300: particle-steps/s ratio" "$tmp/out" || fail "the ratio is not printed"
 [ -f "$tmp/states/clusters-C5A/prep/state_final.csv" ] && [ -f "$tmp/states/clusters-C5A/prep/clusters_final.toml" ] \
@@ -25,7 +25,7 @@ assert abs(c["width_m"] - 0.015) < 1e-12
 for e in r:
     for k in ("particle_steps_per_s", "particle_steps_per_s_with_energy_audit"):
         assert e[k] > 0 and math.isfinite(e[k]), (e["scene"], k, e[k])
-    assert e["steps"] == 300
+    assert e["steps"] == 300 and e["repeats"] == 2
 q = j["cluster_to_disc_ratio"]
 assert q["scene"] == "clusters-C5A" and q["reference_discs"] == 300 and q["discs"] == 250, q
 assert abs(q["particle_steps_per_s_ratio"] - c["particle_steps_per_s"] / d[1]["particle_steps_per_s"]) < 1e-9 * q["particle_steps_per_s_ratio"]
