@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -31,9 +32,11 @@ double region_top(int grains) {
   return y0 + (kRegionTop500 - y0) * f + 1e-3 * std::max(0.0, 1.0 - f);
 }
 
+// The shortest of 15 or 17 significant digits that reads back as v.
 std::string num(double v) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
+  std::snprintf(b, sizeof b, "%.15g", v);
+  if (std::strtod(b, nullptr) != v) std::snprintf(b, sizeof b, "%.17g", v);
   return b;
 }
 

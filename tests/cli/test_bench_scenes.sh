@@ -4,6 +4,7 @@
 # not asserted (they are noise on a shared machine).
 set -u
 dem2d=$1
+src=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 "$dem2d" bench --n 150,300 --steps 300 --repeats 2 --cluster-grains 50 --json "$tmp/bench.json" --write-state "$tmp/states" \
@@ -31,6 +32,29 @@ assert q["scene"] == "clusters-C5A" and q["reference_discs"] == 300 and q["discs
 assert abs(q["particle_steps_per_s_ratio"] - c["particle_steps_per_s"] / d[1]["particle_steps_per_s"]) < 1e-9 * q["particle_steps_per_s_ratio"]
 assert abs(q["particle_steps_per_s_ratio_with_energy_audit"]
            - c["particle_steps_per_s_with_energy_audit"] / d[1]["particle_steps_per_s_with_energy_audit"]) < 1e-9 * q["particle_steps_per_s_ratio_with_energy_audit"]
+PY
+# the bench's shear scene is the paper's C5A dense constant-stress damage case (validation/shear/make_scenes.py)
+# but for the sample's mass, which scales with the 50 grains of this run; its preparation has the paper's
+# material with friction 0 (the dense state), floor and servo load
+python3 - "$tmp/states/clusters-C5A" "$src/validation/shear/scenes/paper" <<'PY' || fail "the cluster scene differs from the paper's case"
+import sys, tomllib
+from pathlib import Path
+bench, paper = (Path(p) for p in sys.argv[1:])
+load = lambda p: tomllib.loads(p.read_text())
+b, p = load(bench / "shear.toml"), load(paper / "C5A_dense_cs_damage.toml")
+for key in ("domain", "material", "damage"):
+    assert b[key] == p[key], (key, b[key], p[key])
+assert b["time"]["dt_fraction"] == p["time"]["dt_fraction"]
+bt, pt = b["wall"][1], p["wall"][1]
+assert abs(bt.pop("mass_kg") - pt.pop("mass_kg") * 50 / 500) < 1e-15
+assert b["wall"] == p["wall"], (b["wall"], p["wall"])
+b, p = load(bench / "prep.toml"), load(paper / "C5A_dense.toml")
+assert b["material"] == p["material"] and b["material"]["friction"] == 0.0, (b["material"], p["material"])
+assert b["domain"] == p["domain"] and b["wall"][0] == p["wall"][0] and b["time"]["dt_fraction"] == p["time"]["dt_fraction"]
+for key in ("normal", "motion", "load_N"):
+    assert b["wall"][1][key] == p["wall"][1][key], key
+s = b["sample"][0]
+assert (s["grains"], s["count"], s["seed"], s["size_scale"]) == ("C5A", 50, 19, 2.0), s
 PY
 # one scene alone: no ratio; an unknown scene is a usage error
 "$dem2d" bench --n 150 --steps 50 --scenes discs --json "$tmp/discs.json" > /dev/null 2>&1 || fail "--scenes discs exit code $?"
