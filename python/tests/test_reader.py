@@ -68,8 +68,13 @@ class ReaderTest(unittest.TestCase):
         self.assertIn(events["criterion"][0], ("sliding_work", "overstress", "declustering"))  # a text column
         self.assertTrue(numpy.all(events["sliding_work_J"] >= 0))
 
-    def test_no_contacts_files_gives_an_empty_mapping(self):
-        self.assertEqual(self.dem.contacts, {})
+    def test_a_contacts_file_beside_every_state(self):
+        # the run writes contacts_<suffix>.csv beside each state_<suffix>.csv (docs/scene_reference.md)
+        self.assertEqual(sorted(self.dem.contacts), sorted(self.dem.states))
+        final = self.dem.contacts[max(self.dem.contacts)]
+        kinds = set(final["kind"])
+        self.assertTrue(kinds <= {"disc", "contact", "wall", "bond", "near"}, kinds)
+        self.assertIn("bond", kinds)
 
     def test_contacts_files_are_read_by_column_name_whatever_the_columns(self):
         folder = Path(tempfile.mkdtemp(prefix="dem2d_contacts_"))

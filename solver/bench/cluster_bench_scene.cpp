@@ -10,7 +10,7 @@
 #include "io/text_file.hpp"
 #include "scene/scene.hpp"
 #include "sim/build_simulation.hpp"
-#include "sim/run_to_folder.hpp"
+#include "run/run_to_folder.hpp"
 
 namespace dem2d::bench {
 
@@ -78,6 +78,7 @@ Simulation prepare_cluster_bench(const ClusterBenchSpec& spec, const std::string
   RunOptions options;
   options.out_dir = (dir / "prep").string();
   options.progress = false;
+  options.mode = FolderMode::overwrite;  // the bench's own work folder: a rerun replaces its preparation
   if (run_to_folder(load_scene(prep_scene), options) != 0) throw std::runtime_error("bench: the clusters-C5A preparation blew up (" + options.out_dir + ")");
   write_file_atomic(shear_scene, cluster_bench_shear_toml(spec, options.out_dir));
   Simulation sim = build_simulation(load_scene(shear_scene));

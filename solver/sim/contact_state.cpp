@@ -242,9 +242,11 @@ void Simulation::continue_from(const ContactsFile& f) {
     if (r.slot >= kSlots) refuse(r, "slot", "must be below " + std::to_string(kSlots));
     if (r.feature >= (1 << 24)) refuse(r, "feature", "is not a wall feature number");
     const std::size_t idx = i * kSlots + static_cast<std::size_t>(r.slot);
-    if (slot_stamp_[idx] == step_) refuse(r, "slot", "disc " + std::to_string(r.id_i) + " has two wall contacts in this slot");
+    if (slot_stamp_[idx] == step_ - 1) refuse(r, "slot", "disc " + std::to_string(r.id_i) + " has two wall contacts in this slot");
     slot_key_[idx] = static_cast<std::int32_t>(w->second) * (1 << 24) + r.feature;
-    slot_stamp_[idx] = step_;
+    // "touched at the previous step": the wall pass of step 6 below then finds each contact in its own
+    // slot (a stamp of this step would read as ended, and the contact would take a new, unloaded slot)
+    slot_stamp_[idx] = step_ - 1;
     slot_xi_[idx] = r.xi;
   }
   // 4. Bonds: rest lengths and springs (bonds this scene does not have are left out).

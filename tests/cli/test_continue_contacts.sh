@@ -8,7 +8,7 @@
 # [discs_file] sliding_work = "keep" | "reset" (the preparation's sliding work at the start of a run).
 set -u
 dem2d=$1; src=$2
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+tmp=${KEEP_TMP:-$(mktemp -d)}; [ -n "${KEEP_TMP:-}" ] || trap 'rm -rf "$tmp"' EXIT; mkdir -p "$tmp"
 fail() { echo "FAIL: $*"; exit 1; }
 base=$src/tests/cli/scenes/clusters_into_sawtooth.toml
 # a fixed step (dt_s) so that the runs take N and 2N steps exactly (N = 300000), and four times the
