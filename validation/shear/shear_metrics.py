@@ -93,3 +93,28 @@ def sample_geometry(state_csv, width, tooth_height, thickness=1e-3):
     top = float(meta["wall top y_m"])
     area = sum(math.pi * r["radius"] ** 2 for r in read_csv(state_csv))
     return top, area / (width * top - 0.5 * width * tooth_height)
+
+
+def cross_section(run, root):
+    """(periodic width, thickness) in m of a shear run: the width from its state_final.csv, the
+    thickness from its scene's [material] thickness_m (the scene path in summary.json, relative to
+    the folder the campaign ran in, `root`). Stress = force / (width x thickness)."""
+    import tomllib
+    width = float(read_meta(run.folder / "state_final.csv")["periodic_width_m"])
+    scene = Path(root) / run.summary["scene"]
+    if not scene.exists():
+        raise FileNotFoundError(f"{run.folder}: its scene {scene} (summary.json 'scene' under {root}) is missing: no thickness for the stress")
+    with open(scene, "rb") as f:
+        thickness = float(tomllib.load(f)["material"]["thickness_m"])
+    return width, thickness
+
+
+def stress_kPa(forces_N, area_m2):
+    """Force per area in kPa (tau = shear force / (width x thickness), sigma_n likewise)."""
+    return [f / area_m2 * 1e-3 for f in forces_N]
+
+
+def stress_ratio(shear_N, normal_N, floor_N):
+    """tau / sigma_n = shear force / normal force on the floor, NaN where the normal force is below
+    floor_N (a sample that lost contact with the surface has no meaningful ratio)."""
+    return [s / n if n >= floor_N and n > 0 else math.nan for s, n in zip(shear_N, normal_N)]

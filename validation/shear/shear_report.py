@@ -14,6 +14,7 @@ with failed checks (they are in the report), 1 when the campaign's outputs are m
 import argparse
 import csv
 import json
+import math
 import os
 import shutil
 import signal
@@ -29,7 +30,7 @@ import make_scenes  # noqa: E402
 import golden  # noqa: E402
 import paper_comparisons  # noqa: E402
 from report_checks import Checks  # noqa: E402
-from shear_metrics import Run, read_csv, read_meta, sample_geometry  # noqa: E402
+from shear_metrics import Run, cross_section, read_csv, read_meta, sample_geometry, stress_kPa, stress_ratio  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 ISSUE = "issue 'interface shear test'"
@@ -51,6 +52,25 @@ def load_runs(runs_dir):
 
 def shear_cases(runs):
     return {n: r for n, r in runs.items() if n.count("_") >= 3}
+
+
+# tau / sigma_n is left out (NaN) where the normal force is below this fraction of the run's peak normal force
+RATIO_FLOOR = 0.05
+
+
+def stresses(r, root):
+    """The run's shear stress tau and normal stress sigma_n (kPa, over periodic width x thickness) and
+    tau / sigma_n, per row and as the peak and steady values beside the forces of the tables."""
+    width, thickness = cross_section(r, root)
+    area = width * thickness
+    shear, normal = r.shear_force(), r.floor_normal_force()
+    ratio = stress_ratio(shear, normal, RATIO_FLOOR * max(normal))
+    k = shear.index(max(shear))
+    finite = [v for v in ratio if v == v]
+    return {"width_m": width, "thickness_m": thickness, "tau_kPa": stress_kPa(shear, area), "ratio": ratio,
+            "peak_tau_kPa": max(shear) / area * 1e-3, "steady_tau_kPa": r.steady_mean(shear) / area * 1e-3,
+            "peak_sigma_kPa": max(normal) / area * 1e-3, "ratio_at_peak": shear[k] / normal[k] if normal[k] > 0 else math.nan,
+            "peak_ratio": max(finite) if finite else math.nan, "steady_ratio": r.steady_mean(shear) / r.steady_mean(normal)}
 
 
 def check_preparation(ck, runs, profile):
@@ -93,7 +113,7 @@ def check_preparation(ck, runs, profile):
     return rows
 
 
-def check_shear(ck, runs, profile):
+def check_shear(ck, runs, profile, root):
     p = make_scenes.PROFILES[profile]
     target = make_scenes.platen_force(p)
     window = 0.1e-3
@@ -117,8 +137,13 @@ def check_shear(ck, runs, profile):
         n_layer = sum(int(row["discs"]) for row in r.layers)
         ck.absolute(name, "layers_partition", f"{name}: discs in the 10 layers minus discs in the run", n_layer - r.summary["discs"], 0, 0, "discs",
                     "every disc in exactly one layer (observe/layer_profile.hpp)", f"{ISSUE} check 7: exact")
-        ck.info(name, "peak_shear_force", f"{name}: peak shear force on the structure surface", r.peak_shear_force(), "N")
-        ck.info(name, "peak_normal_force", f"{name}: peak normal force on the structure surface", r.peak_normal_force(), "N")
+        st = stresses(r, root)
+        over = f"over {st['width_m'] * 1e3:g} mm x {st['thickness_m'] * 1e3:g} mm"
+        ck.info(name, "peak_shear_force", f"{name}: peak shear force on the structure surface", r.peak_shear_force(), "N",
+                f"tau = {st['peak_tau_kPa']:.4g} kPa {over}; tau/sigma_n = {st['ratio_at_peak']:.3g} at the peak (largest {st['peak_ratio']:.3g}); "
+                f"steady: {r.steady_mean(r.shear_force()):.4g} N, {st['steady_tau_kPa']:.4g} kPa, tau/sigma_n = {st['steady_ratio']:.3g}")
+        ck.info(name, "peak_normal_force", f"{name}: peak normal force on the structure surface", r.peak_normal_force(), "N",
+                f"sigma_n = {st['peak_sigma_kPa']:.4g} kPa {over}")
 
 
 def glued_discs_exact(ck, runs):
@@ -166,34 +191,39 @@ def resume_identity(ck, runs, runs_dir, dem2d, root):
                 f"{ISSUE} check 6: bit-identical", notes=f"stop exit code {first} (143 = stopped by SIGTERM after a checkpoint), resume exit code {second}")
 
 
-def velocity_study(ck, runs):
+def velocity_study(ck, runs, root):
     a, b = runs.get("C5A_dense_cs_nodamage"), runs.get("C5A_dense_cs_nodamage_halfspeed")
     if not (a and b):
         return
     ck.relative("shear.velocity", "peak_shear_half_velocity", "C5A dense CS: peak shear force at half the shear velocity",
                 b.peak_shear_force(), a.peak_shear_force(), 0.05, "N",
                 f"the same case at {make_scenes.COMMON['shear_velocity_m_s']} m/s", f"{ISSUE}: changes by less than 5 % when the velocity is halved",
-                notes=f"steady shear force {a.steady_mean(a.shear_force()):.3g} N vs {b.steady_mean(b.shear_force()):.3g} N at half speed")
+                notes=f"peak tau {stresses(b, root)['peak_tau_kPa']:.4g} vs {stresses(a, root)['peak_tau_kPa']:.4g} kPa; "
+                      f"steady shear force {a.steady_mean(a.shear_force()):.3g} N vs {b.steady_mean(b.shear_force()):.3g} N at half speed "
+                      f"(tau/sigma_n {stresses(a, root)['steady_ratio']:.3g} vs {stresses(b, root)['steady_ratio']:.3g})")
 
 
-def montage_data(runs, out):
+def montage_data(runs, out, root):
     """Per (boundary condition, damage) montage data in the style of the paper's Figures 5-8."""
     figs = []
     for bc in ("cs", "cv"):
         for damage in ("nodamage", "damage"):
             folder = out / f"montage_{bc}_{damage}"
             folder.mkdir(parents=True, exist_ok=True)
-            series = []
+            series, areas = [], set()
             for grain in make_scenes.TYPES:
                 for state in ("loose", "dense"):
                     r = runs.get(f"{grain}_{state}_{bc}_{damage}")
                     if not r:
                         continue
                     third = r.dilation() if bc == "cs" else r.floor_normal_force()
+                    st = stresses(r, root)
                     with open(folder / f"{grain}_{state}.csv", "w") as f:
-                        f.write("# shear_displacement_m,shear_force_N,dilation_m_or_normal_force_N\n")
-                        for x, s, t in zip(r.shear_displacement(), r.shear_force(), third):
-                            f.write(f"{x},{s},{t}\n")
+                        f.write(f"# width_m = {st['width_m']!r}, thickness_m = {st['thickness_m']!r}\n")
+                        f.write("# shear_displacement_m,shear_force_N,dilation_m_or_normal_force_N,shear_stress_kPa,stress_ratio_tau_sigma_n\n")
+                        for x, s, t, tau, q in zip(r.shear_displacement(), r.shear_force(), third, st["tau_kPa"], st["ratio"]):
+                            f.write(f"{x},{s},{t},{tau},{q}\n")
+                    areas.add(st["width_m"] * st["thickness_m"])
                     with open(folder / f"{grain}_{state}_layers.csv", "w") as f:
                         f.write("# layer_mid_m,mean_dx_m,mean_rotation_rad\n")
                         for row in r.layers:
@@ -202,6 +232,9 @@ def montage_data(runs, out):
             if series:
                 (folder / "series.txt").write_text(" ".join(series) + "\n")
                 (folder / "mode.txt").write_text(bc + "\n")
+                if len(areas) != 1:
+                    raise ValueError(f"montage {bc}_{damage}: the runs have different cross sections {sorted(areas)} m^2: no common stress axis")
+                (folder / "kPa_per_N.txt").write_text(f"{1e-3 / areas.pop()!r}\n")  # the stress axis beside the force axis
                 figs.append((bc, damage, folder))
     return figs
 
@@ -328,12 +361,16 @@ def angularity_vs_breakage(ck, runs, out, report, dem2d):
               "breaks more.", "reports/figures/angularity_vs_breakage.gp", str(folder.relative_to(report)))
 
 
-def write_case_table(runs, out, prep_rows):
+def write_case_table(runs, out, prep_rows, root):
     with open(out / "cases.csv", "w") as f:
-        f.write("case,discs,peak_shear_N,steady_shear_N,peak_normal_N,final_dilation_m,final_B_paper_d50,sliding_work_per_area_J_m2,max_energy_residual,cpu_s,wall_s\n")
+        f.write("case,discs,peak_shear_N,peak_shear_kPa,ratio_at_peak_shear,peak_ratio,steady_shear_N,steady_shear_kPa,steady_ratio,"
+                "peak_normal_N,peak_normal_kPa,final_dilation_m,final_B_paper_d50,sliding_work_per_area_J_m2,max_energy_residual,cpu_s,wall_s\n")
         for name, r in shear_cases(runs).items():
             b = r.column("breakage_factor_paper_d50")[-1] if r.has("breakage_factor_paper_d50") else 1.0
-            f.write(f"{name},{r.summary['discs']},{r.peak_shear_force():.5g},{r.steady_mean(r.shear_force()):.5g},{r.peak_normal_force():.5g},"
+            st = stresses(r, root)
+            f.write(f"{name},{r.summary['discs']},{r.peak_shear_force():.5g},{st['peak_tau_kPa']:.5g},{st['ratio_at_peak']:.4g},{st['peak_ratio']:.4g},"
+                    f"{r.steady_mean(r.shear_force()):.5g},{st['steady_tau_kPa']:.5g},{st['steady_ratio']:.4g},"
+                    f"{r.peak_normal_force():.5g},{st['peak_sigma_kPa']:.5g},"
                     f"{r.dilation()[-1]:.5g},{b:.5g},{r.column('sliding_work_per_area_J_m2')[-1]:.5g},{r.max_abs_energy_residual():.3g},"
                     f"{r.summary['cpu_s']:.3g},{r.summary['wall_s']:.3g}\n")
     with open(out / "samples.csv", "w") as f:
@@ -356,7 +393,9 @@ def section_text(profile, runs):
         "kinetic/elastic <= 1e-5, servo force error <= 1 %) = loose; the loose sample again with friction 0 = dense. Shear: the discs touching "
         "the top are glued to it; constant stress = a dead load on a platen of the sample's mass, constant volume = the top held fixed. "
         "Shear force = -floor_fx_N, normal force = -floor_fy_N, dilation = top_dy_m; sliding work per area = the Eq. 2 sliding work "
-        "(once per contact) over width x 1 mm.",
+        "(once per contact) over width x thickness. Shear stress tau and normal stress sigma_n = force / (periodic width x thickness) in kPa "
+        "(the width from each run's state file, the thickness from its scene); tau/sigma_n = shear force / normal force on the floor "
+        f"(left out where the normal force is below {RATIO_FLOOR:g} x the run's peak). The tables give both beside the forces.",
         "",
         "The paper's inconsistencies and what the scenes do:",
     ]
@@ -394,13 +433,13 @@ def main():
     out.mkdir(parents=True)
     ck = Checks(SECTION, "shear test")
     prep_rows = check_preparation(ck, runs, args.profile)
-    check_shear(ck, runs, args.profile)
+    check_shear(ck, runs, args.profile, args.root)
     glued_discs_exact(ck, runs)
     resume_identity(ck, runs, args.runs, args.dem2d if os.path.exists(args.dem2d) else None, args.root)
-    velocity_study(ck, runs)
+    velocity_study(ck, runs, args.root)
     throughput(ck, runs)
-    write_case_table(runs, out, prep_rows)
-    for bc, damage, folder in montage_data(runs, out):
+    write_case_table(runs, out, prep_rows, args.root)
+    for bc, damage, folder in montage_data(runs, out, args.root):
         what = "constant normal stress" if bc == "cs" else "constant volume"
         ck.figure(f"shear.{bc}_{damage}", "montage", f"{what}, {'with' if damage == 'damage' else 'without'} damage (cf. paper Figure {({'cs': 5, 'cv': 7}[bc] + (damage == 'damage'))})",
                   f"Shear force vs shear displacement, {'dilation of the top' if bc == 'cs' else 'normal force on the surface'} vs shear displacement, "
