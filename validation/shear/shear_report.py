@@ -312,6 +312,53 @@ def medium_pictures(runs, out, grain="C5A", state="dense", bc="cs"):
     return folder
 
 
+# line-width classes of the force-chain pictures: |F| / the figure's largest |F| up to each bound
+FORCE_CLASSES = (0.1, 0.25, 0.5, 1.0)
+
+
+def force_chain_pictures(runs, out, grain="C5A", state="dense"):
+    """Data for the force-chain pictures (the medium's grains, after the shear with damage at constant
+    stress and at constant volume):
+    per panel discs.csv (x, y, radius), and one line per contact, wall contact and bond from the final
+    contacts file: from the centre of id_i to the centre of id_j (its periodic image nearest to id_i)
+    or, for a wall contact, to the contact point; |F| = sqrt(fn^2 + ft^2) and its width class
+    (FORCE_CLASSES of the largest |F| of both panels, in largest_force_N.txt)."""
+    after = {bc: runs.get(f"{grain}_{state}_{bc}_damage") for bc in ("cs", "cv")}
+    if not all(after.values()) or not all((r.folder / "contacts_final.csv").exists() for r in after.values()):
+        return None
+    folder = out / "force_chains"
+    folder.mkdir(parents=True, exist_ok=True)
+    lines = {}
+    for dmg, run in after.items():
+        discs = read_csv(run.folder / "state_final.csv")
+        width = float(read_meta(run.folder / "state_final.csv")["periodic_width_m"])
+        centre = {int(d["id"]): (d["x"], d["y"]) for d in discs}
+        with open(folder / f"{dmg}_discs.csv", "w") as f:
+            f.write("# x_m,y_m,radius_m\n")
+            for d in discs:
+                f.write(f"{d['x']},{d['y']},{d['radius']}\n")
+        rows = []
+        for c in read_csv(run.folder / "contacts_final.csv"):
+            if c["kind"] not in ("contact", "bond", "wall"):
+                continue
+            x0, y0 = centre[int(c["id_i"])]
+            x1, y1 = (c["x"], c["y"]) if c["kind"] == "wall" else centre[int(c["id_j"])]
+            dx = x1 - x0 - width * round((x1 - x0) / width)  # the nearest periodic image
+            rows.append((c["kind"], x0, y0, dx, y1 - y0, math.hypot(c["fn"], c["ft"] if c["ft"] != "" else 0.0)))
+        lines[dmg] = rows
+    largest = max((r[5] for rows in lines.values() for r in rows), default=0.0) or 1.0
+    (folder / "largest_force_N.txt").write_text(f"{largest!r}\n")
+    for dmg, rows in lines.items():
+        for kind in ("contact", "bond", "wall"):
+            with open(folder / f"{dmg}_{kind}s.csv", "w") as f:
+                f.write("# x_m,y_m,dx_m,dy_m,force_N,width_class\n")
+                for k, x0, y0, dx, dy, force in rows:
+                    if k == kind:
+                        cls = next(i + 1 for i, b in enumerate(FORCE_CLASSES) if force <= b * largest * (1 + 1e-12))
+                        f.write(f"{x0},{y0},{dx},{dy},{force},{cls}\n")
+    return folder
+
+
 def throughput(ck, runs):
     """Issue 'speed and accuracy' item 4: the solver's speed on the paper's own scene (CMIX, bonds, damage, shear)."""
     for name in ("CMIX_dense_cs_damage", "CMIX_dense_cv_damage"):
@@ -455,6 +502,14 @@ def main():
                   "Bottom: after the shear with damage (W0 = 1e7 J/m^3; free discs grey), and the same coloured by the horizontal "
                   "displacement since the start: the shear zone is where the colour changes.",
                   "reports/figures/shear_medium.gp", str(folder.relative_to(report)))
+    folder = force_chain_pictures(runs, out)
+    if folder:
+        ck.figure("shear.force_chains", "force_chains", "Force chains after the shear: C5A dense with damage, constant stress and constant volume",
+                  "The discs (grey) and a line per contact between the two disc centres (vermillion; a wall contact to its contact point), "
+                  "per bond (blue), from the final contacts file (contacts_final.csv); the line width grows with |F| = sqrt(fn^2 + ft^2) "
+                  f"in four classes (up to {', '.join(f'{b:g}' for b in FORCE_CLASSES)} x the largest |F| of both pictures). The chains carry the "
+                  "platen's load and the shear from the glued top discs down to the sawtooth.",
+                  "reports/figures/shear_force_chains.gp", str(folder.relative_to(report)))
     folder = breakage_data(runs, out)
     ck.figure("shear.breakage", "breakage_vs_work", "Breakage factor vs sliding work per unit area (cf. paper Figure 4)",
               "The paper's breakage factor B = D50i / D50f (mass-weighted mean of minimum caliper widths) against the Eq. 2 sliding work "
