@@ -3,7 +3,7 @@
 set datafile separator ','
 set xlabel "Lees' degree of angularity"
 set ylabel "breakage rate (B - 1) / W  [m^2/J]"
-set key top left
+set key outside below center horizontal maxcols 2
 set offsets 30, 30, graph 0.1, graph 0.1
 set format y "%.2e"
 plot datadir.'/angularity_breakage.csv' using 2:4 with points lt 1 pt 7 ps 1.5 title "dem2d angularity", \

@@ -2,7 +2,7 @@
 set datafile separator ','
 set xlabel "time t [s]"
 set ylabel "speed [m/s]"
-set key top left
+set key outside below center horizontal maxcols 2
 g = 9.81
 plot datadir.'/incline.csv' using ($1==0 ? $2 : 1/0):3 with lines lt 1 lw 2 title "rolling (20°, {/Symbol m}=0.4): velocity", \
      datadir.'/incline.csv' using ($1==0 ? $2 : 1/0):4 every 4 with points lt 1 pt 6 title "rolling: rim speed {/Symbol w}r", \

@@ -25,7 +25,8 @@ set datafile commentschars "#"
 set border 3 lc rgb "#404040"
 set tics nomirror out
 set grid xtics ytics lt 1 lw 0.8 lc rgb "#d8d8d8"
-set key top right opaque box lc rgb "#b0b0b0" samplen 3 spacing 1.2
+# the key below the plot, outside the data (no box: its edge would cross the x label)
+set key outside below center horizontal maxcols 2 noopaque nobox samplen 3 spacing 1.2
 
 # Palette: Okabe-Ito, colour-blind safe.  Convention:
 #   lt 1  dem2d result (measured)        blue        solid, filled circles

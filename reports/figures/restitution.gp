@@ -4,7 +4,7 @@ set xlabel "damping ratio {/Symbol z} [-]"
 set ylabel "coefficient of restitution e [-]"
 set xrange [0:1]
 set yrange [0:1.05]
-set key top right
+set key outside below center horizontal maxcols 2
 e(z) = z <= 0 ? 1 : exp(-2*z*acos(z)/sqrt(1-z*z))
 plot e(x) with lines lt 2 title "closed form, force-ends-contact", \
      datadir.'/restitution.csv' using ($1==0 ? $2 : 1/0):3 with points lt 1 pt 7 ps 1.5 title "disc-disc, 500 steps/contact", \

@@ -8,7 +8,7 @@ set yrange [0.01:1.5]
 set xrange [-0.03:1.03]
 set xlabel "damping ratio {/Symbol z} [-]"
 set ylabel "dt / dt_{crit}({/Symbol z} = 0) [-]"
-set key bottom left
+set key outside below center horizontal maxcols 2 font ",9" samplen 2
 f = datadir.'/stability_map.csv'
 plot f using 1:11:12 with filledcurves lc rgb "#e0e0e0" title "documented dt\\_fraction 0.1-0.2 x dt_{crit}({/Symbol z})", \
      f using 1:2 with lines lt 2 title "closed form, normal mode", \

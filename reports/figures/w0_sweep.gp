@@ -8,5 +8,5 @@ colour(s) = w0(s) eq "1e6" ? 2 : w0(s) eq "3e6" ? 4 : w0(s) eq "1e7" ? 1 : w0(s)
 set logscale x
 set xlabel "sliding work per unit area [J/m^2]"
 set ylabel "breakage factor B (paper D_{50})"
-set key top left font ",9" samplen 2
+set key outside below center horizontal maxcols 2 font ",9" samplen 2
 plot for [s in series] datadir.'/'.s.'.csv' using 1:2 with lines lc colour(s) lw (cs(s) ? 3 : 1.2) title s noenhanced

@@ -9,7 +9,7 @@ dense(s) = strstrt(s, "dense") > 0
 colour(s) = grain(s) eq "C3" ? 1 : grain(s) eq "C4" ? 3 : grain(s) eq "C5A" ? 2 : 5
 set style fill transparent solid 0.2 noborder
 set multiplot layout 2,2
-set key top left font ",8" samplen 2
+set key outside below center horizontal maxcols 2 font ",8" samplen 2
 set xlabel "shear displacement [mm]"
 set ylabel "shear force [N]"
 plot for [s in series] datadir.'/'.s.'_shear.csv' using 1:3:4 with filledcurves lc colour(s) notitle, \
