@@ -1,0 +1,148 @@
+"""The shear report's figure data and tables (validation/shear/shear_report.py) on a tiny synthetic
+campaign: the stress in kPa and tau/sigma_n beside the forces (montage, cases.csv), the force-chain
+pictures' lines from a contacts file, and both figures drawn by gnuplot from that data."""
+import csv
+import json
+import math
+import subprocess
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "validation" / "shear"))
+import shear_report  # noqa: E402
+
+WIDTH, THICKNESS = 0.004, 0.002  # m: not the shear scenes' 6 mm x 1 mm, so nothing hard-coded passes
+AREA = WIDTH * THICKNESS
+ROWS = 21
+
+
+def shear_of(k):
+    return 0.5 + 0.1 * k  # N
+
+
+def normal_of(k, bc):
+    return 10.0 if bc == "cs" else (0.2 if k < 3 else 4.0 + k)  # N: small at first in CV (no ratio there)
+
+
+def write_state(folder, discs):
+    with open(folder / "state_final.csv", "w") as f:
+        f.write(f"# dem2d disc state\n# periodic_width_m = {WIDTH!r}\n# wall top y_m = 0.003\n")
+        f.write("id,x,y,theta,vx,vy,omega,radius,cluster,sliding_work,x_image\n")
+        for i, (x, y) in enumerate(discs):
+            f.write(f"{i},{x},{y},0,0,0,0,0.0003,{0 if i < 2 else -1},0,0\n")
+
+
+def write_run(root, name, bc):
+    folder = root / "runs" / name
+    folder.mkdir(parents=True)
+    (root / "scenes").mkdir(exist_ok=True)
+    (root / "scenes" / f"{name}.toml").write_text(f"[material]\nthickness_m = {THICKNESS}\n")
+    (folder / "summary.json").write_text(json.dumps({"scene": f"scenes/{name}.toml", "name": name, "discs": 3,
+                                                     "time_s": 0.01, "cpu_s": 1.0, "wall_s": 1.0}))
+    with open(folder / "timeseries.csv", "w") as f:
+        f.write("step,time_s,floor_dx_m,floor_fx_N,floor_fy_N,top_fy_N,top_dy_m,sliding_work_per_area_J_m2,energy_residual_rel\n")
+        for k in range(ROWS):
+            f.write(f"{k},{1e-3 * k},{1e-4 * k},{-shear_of(k)},{-normal_of(k, bc)},10.0,{1e-6 * k},{10.0 * k},1e-5\n")
+    with open(folder / "layers_final.csv", "w") as f:
+        f.write("layer,y_low_m,y_high_m,discs,mean_dx_m,mean_rotation_rad\n")
+        for k in range(2):
+            f.write(f"{k},{0.0015 * k},{0.0015 * (k + 1)},{k + 1},{1e-4 * k},0.01\n")
+    # disc 2 near the right edge: its bond with disc 0 crosses the periodic seam
+    write_state(folder, [(0.0002, 0.001), (0.0008, 0.001), (0.0038, 0.0012)])
+    with open(folder / "contacts_final.csv", "w") as f:
+        f.write("# time_s = 0.01\n")
+        f.write("kind,id_i,id_j,wall,feature,slot,x,y,nx,ny,overlap,fn,ft,sliding,xi,rest_length,vx,vy,omega,fx,fy,torque\n")
+        f.write("disc,0,,,,,,,,,,,,,,,0,0,0,0,0,0\n")
+        f.write("contact,0,1,,,,0.0005,0.001,1,0,1e-9,3.0,4.0,0,0,,,,,,,\n")          # |F| = 5 N
+        f.write("near,1,2,,,,,,,,,,,,0,,,,,,,\n")
+        f.write("bond,2,0,,,,0.0,0.0011,1,0,-1e-10,-0.6,0.8,,0,0.0006,,,,,,\n")       # |F| = 1 N
+        f.write("wall,1,,floor,0,0,0.0008,0.0007,0,1,1e-9,0.2,,0,0,,,,,,,\n")         # |F| = 0.2 N
+    return folder
+
+
+def read_data(path):
+    with open(path) as f:
+        return [[float(v) for v in row] for row in csv.reader(line for line in f if not line.startswith("#"))]
+
+
+class Campaign(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.root = Path(self.tmp.name)
+        for bc in ("cs", "cv"):
+            write_run(self.root, f"C5A_dense_{bc}_damage", bc)
+        self.runs = shear_report.load_runs(self.root / "runs")
+        self.out = self.root / "report" / "shear"
+        self.out.mkdir(parents=True)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_montage_has_stress_and_ratio(self):
+        figs = shear_report.montage_data(self.runs, self.out, self.root)
+        self.assertEqual(sorted((bc, d) for bc, d, _ in figs), [("cs", "damage"), ("cv", "damage")])
+        for bc, _, folder in figs:
+            self.assertAlmostEqual(float((folder / "kPa_per_N.txt").read_text()), 1e-3 / AREA, delta=1e-9)
+            rows = read_data(folder / "C5A_dense.csv")
+            self.assertEqual(len(rows), ROWS)
+            for k, (x, s, third, tau, ratio) in enumerate(rows):
+                self.assertAlmostEqual(s, shear_of(k))
+                self.assertAlmostEqual(tau, shear_of(k) / AREA * 1e-3, delta=1e-9 * tau)
+                n = normal_of(k, bc)
+                if n < shear_report.RATIO_FLOOR * max(normal_of(j, bc) for j in range(ROWS)):
+                    self.assertTrue(math.isnan(ratio), f"{bc} row {k}: a ratio over a vanishing normal force")
+                else:
+                    self.assertAlmostEqual(ratio, shear_of(k) / n)
+
+    def test_case_table_gives_kPa_and_ratio(self):
+        shear_report.write_case_table(self.runs, self.out, [], self.root)
+        with open(self.out / "cases.csv") as f:
+            rows = {r["case"]: r for r in csv.DictReader(f)}
+        cs, cv = rows["C5A_dense_cs_damage"], rows["C5A_dense_cv_damage"]
+        peak = shear_of(ROWS - 1)
+        self.assertAlmostEqual(float(cs["peak_shear_kPa"]), peak / AREA * 1e-3, delta=1e-3)
+        self.assertAlmostEqual(float(cs["ratio_at_peak_shear"]), peak / 10.0, places=3)
+        self.assertAlmostEqual(float(cv["ratio_at_peak_shear"]), peak / normal_of(ROWS - 1, "cv"), places=3)
+        self.assertAlmostEqual(float(cv["peak_normal_kPa"]), normal_of(ROWS - 1, "cv") / AREA * 1e-3, delta=1e-2)
+        steady = [k for k in range(ROWS) if 1e-4 * k >= (1e-4 * (ROWS - 1)) / 3]
+        self.assertAlmostEqual(float(cs["steady_ratio"]), sum(shear_of(k) for k in steady) / len(steady) / 10.0, places=3)
+
+    def test_force_chain_lines(self):
+        folder = shear_report.force_chain_pictures(self.runs, self.out)
+        self.assertIsNotNone(folder)
+        self.assertAlmostEqual(float((folder / "largest_force_N.txt").read_text()), 5.0)
+        for bc in ("cs", "cv"):
+            self.assertEqual(len(read_data(folder / f"{bc}_discs.csv")), 3)
+            (contact,), (bond,), (wall,) = (read_data(folder / f"{bc}_{k}s.csv") for k in ("contact", "bond", "wall"))
+            for got, want in zip(contact, [0.0002, 0.001, 0.0006, 0.0, 5.0, 4]):  # centre 0 to centre 1, the largest class
+                self.assertAlmostEqual(got, want)
+            x0, y0, dx, dy, force, cls = bond                                       # disc 2 to disc 0's image across the seam
+            self.assertEqual((x0, y0), (0.0038, 0.0012))
+            self.assertAlmostEqual(dx, 0.0004)
+            self.assertAlmostEqual(dy, -0.0002)
+            self.assertEqual((force, cls), (1.0, 2))                                # 1 N of 5: up to 0.25 of the largest
+            self.assertEqual(wall[:2], [0.0008, 0.001])                             # centre 1 to the contact point
+            self.assertAlmostEqual(wall[3], -0.0003)
+            self.assertEqual(wall[5], 1)
+
+    def test_figures_are_drawn(self):
+        figs = shear_report.montage_data(self.runs, self.out, self.root)
+        chains = shear_report.force_chain_pictures(self.runs, self.out)
+        for script, data in [("shear_montage.gp", figs[0][2]), ("shear_montage.gp", figs[1][2]), ("shear_force_chains.gp", chains)]:
+            png = self.root / f"{script}_{data.name}.png"
+            proc = subprocess.run(["gnuplot", "-e", f"datadir='{data}'; outfile='{png}'", str(REPO / "reports/figures/preamble.gp"),
+                                   str(REPO / "reports/figures" / script)], capture_output=True, text=True, timeout=120)
+            self.assertEqual(proc.returncode, 0, proc.stderr)
+            self.assertGreater(png.stat().st_size, 1000)
+
+    def test_missing_scene_is_named(self):
+        (self.root / "scenes" / "C5A_dense_cs_damage.toml").unlink()
+        with self.assertRaisesRegex(FileNotFoundError, "C5A_dense_cs_damage.toml"):
+            shear_report.write_case_table(self.runs, self.out, [], self.root)
+
+
+if __name__ == "__main__":
+    unittest.main()
