@@ -24,7 +24,7 @@ set tics font ",8"
 set xlabel font ",9" offset 0,0.5
 set ylabel font ",9" offset 1.5,0
 set title font ",9" offset 0,-0.5
-set multiplot layout 2,3 margins 0.07,0.93,0.10,0.95 spacing 0.12,0.14
+set multiplot layout 2,3 margins 0.07,0.93,0.10,0.95 spacing 0.135,0.14
 unset key
 set xlabel "shear displacement [mm]"
 set ylabel "shear force [N]"
@@ -63,6 +63,6 @@ unset border
 unset tics
 set xrange [0:1]
 set yrange [0:1]
-set key center center font ",10" samplen 3 spacing 1.2 noopaque nobox
+set key center center font ",10" samplen 3 spacing 1.0 noopaque nobox
 plot for [s in series] 2 with lines lc colour(s) dt 2-dense(s) title s noenhanced
 unset multiplot
