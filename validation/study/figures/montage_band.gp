@@ -8,8 +8,9 @@ grain(s) = s[1:strstrt(s, "_") - 1]
 dense(s) = strstrt(s, "dense") > 0
 colour(s) = grain(s) eq "C3" ? 1 : grain(s) eq "C4" ? 3 : grain(s) eq "C5A" ? 2 : 5
 set style fill transparent solid 0.2 noborder
-set multiplot layout 2,2
-set key outside below center horizontal maxcols 2 font ",8" samplen 2
+# fixed margins: the key sits in the bottom strip, outside every panel, which all keep one size
+set multiplot layout 2,2 margins 0.09,0.98,0.17,0.98 spacing 0.1,0.13
+set key at screen 0.5, screen 0.005 center bottom vertical maxrows 2 font ",8" samplen 2 width 1
 set xlabel "shear displacement [mm]"
 set ylabel "shear force [N]"
 plot for [s in series] datadir.'/'.s.'_shear.csv' using 1:3:4 with filledcurves lc colour(s) notitle, \
