@@ -489,8 +489,11 @@ def main():
     for bc, damage, folder in montage_data(runs, out, args.root):
         what = "constant normal stress" if bc == "cs" else "constant volume"
         ck.figure(f"shear.{bc}_{damage}", "montage", f"{what}, {'with' if damage == 'damage' else 'without'} damage (cf. paper Figure {({'cs': 5, 'cv': 7}[bc] + (damage == 'damage'))})",
-                  f"Shear force vs shear displacement, {'dilation of the top' if bc == 'cs' else 'normal force on the surface'} vs shear displacement, "
-                  "and the mean horizontal displacement and mean rotation of the discs in each of 10 layers at the end. Dashed: loose, solid: dense.",
+                  "Shear force vs shear displacement (right axis: the shear stress tau = force / (periodic width x thickness), kPa), "
+                  "the stress ratio tau/sigma_n (shear over normal force on the surface; left out where the normal force is below "
+                  f"{RATIO_FLOOR:g} x the run's peak), {'dilation of the top' if bc == 'cs' else 'normal force on the surface (right axis: sigma_n, kPa)'} "
+                  "vs shear displacement, and the mean horizontal displacement and mean rotation of the discs in each of 10 layers at the end. "
+                  "Dashed: loose, solid: dense.",
                   "reports/figures/shear_montage.gp", str(folder.relative_to(report)))
     if args.w0_runs:
         w0_sweep(ck, args.w0_runs, out, report)
