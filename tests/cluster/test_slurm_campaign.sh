@@ -46,8 +46,8 @@ t3=$SECONDS
 python3 - "$T/local_runs/$campaign" "$T/tree/runs/$campaign" <<'EOF' || fail "outputs differ"
 import filecmp, json, pathlib, sys
 local, slurm = map(pathlib.Path, sys.argv[1:])
-# files that record where and how long, not what was computed
-RECORDS = {"provenance.json", "segments.jsonl", "dem2d.log"}
+# files that record where, when and how long, not what was computed
+RECORDS = {"provenance.json", "segments.jsonl", "dem2d.log", "run.json"}  # run.json: start time and PID
 TIMINGS = {"cpu_s", "wall_s", "particle_steps_per_s"}
 cases = sorted(p.name for p in local.iterdir() if p.is_dir() and not p.name.startswith("."))  # not .snakemake
 bad, compared = [], 0
