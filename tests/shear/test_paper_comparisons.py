@@ -161,7 +161,12 @@ class Concavity(unittest.TestCase):
 
     def test_breakage_that_stopped_does_not_test_it(self):
         self.assertIsNone(self.ratio(lambda w: 1 + 1e-5 * min(w, 1000)))
-        self.assertEqual(self.ratio(lambda w: 1 + 1e-5 * max(0, w - 3500)), math.inf)
+        # breakage that only began in the last quarter measures the onset, not the rate's change
+        self.assertIsNone(self.ratio(lambda w: 1 + 1e-5 * max(0, w - 3500)))
+        # breakage that stopped in the last quarter (ratio 0) is a lull, not a decreasing rate
+        self.assertIsNone(self.ratio(lambda w: 1 + 1e-5 * min(w, 2800)))
+        m = by_id({"C3_dense_cs_damage": damaged(1.0, 30.0, lambda w: 1 + 1e-5 * min(w, 2800))})
+        self.assertEqual(verdict(m, "breakage_concave"), "not tested")
 
 
 class OneRelation(unittest.TestCase):

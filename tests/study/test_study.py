@@ -16,6 +16,7 @@ sys.path.insert(0, str(REPO / "validation" / "shear"))
 import make_study_scenes as mss  # noqa: E402
 import paper_comparisons as pc  # noqa: E402
 import study_cases  # noqa: E402
+import study_choice  # noqa: E402
 import study_report as sr  # noqa: E402
 
 CLAIMS = pc.load_claims()
@@ -80,6 +81,40 @@ class Scorecard(unittest.TestCase):
         self.assertEqual(sr.score({1: metric(0.01), 2: metric(-0.001), 3: metric(0.03)}, self.seeds, claim)["verdict"], "differs")
 
 
+class Choice(unittest.TestCase):
+    stated = study_choice.stated_numbers(mss.ms.PAPER)
+    paper = {"W0_J_m3": 1e7, "grains_per_15mm": 500, "load_N_per_m": 2220.0}
+
+    def ok(self, levels, heights=(0.013,)):
+        return {k: good for k, good, _ in study_choice.consistency({**self.paper, **levels}, list(heights), self.stated)}
+
+    def test_the_stated_numbers(self):
+        self.assertTrue(all(self.ok({}).values()))
+        self.assertTrue(all(self.ok({"load_N_per_m": 35.0}).values()))       # "35 kPa" over 1 mm is stated too
+        self.assertFalse(self.ok({"load_N_per_m": 280.0})["load"])
+        self.assertFalse(self.ok({"W0_J_m3": 5e6})["W0"])
+        self.assertFalse(self.ok({"grains_per_15mm": 2250})["grains"])
+        self.assertFalse(self.ok({}, heights=(0.0031,))["height"])           # 500 grains at size scale 1
+        self.assertFalse(self.ok({}, heights=())["height"])                  # unmeasured is not consistent
+
+    def rows(self, verdicts):
+        return [{"claim": f"c{k}", "configuration": c, "verdict": v} for c, vs in verdicts.items() for k, v in enumerate(vs)]
+
+    def test_the_most_reproduced_consistent_configuration_and_ties_keep_the_base(self):
+        good = [("W0", True, "")]
+        bad = [("W0", False, "W0 = 5e6")]
+        rows = self.rows({"base": ["reproduced", "differs"], "a": ["reproduced", "reproduced"], "b": ["reproduced", "differs"]})
+        self.assertEqual(study_choice.choose(rows, ["base", "a", "b"], {"base": good, "a": bad, "b": good})[0], "base")
+        self.assertEqual(study_choice.choose(rows, ["base", "a", "b"], {"base": good, "a": good, "b": good})[0], "a")
+        self.assertIsNone(study_choice.choose(rows, ["base", "a", "b"], {"base": bad, "a": bad, "b": bad})[0])
+
+    def test_classify(self):
+        rows = self.rows({"base": ["reproduced", "differs", "not tested", "reproduced"],
+                          "a": ["not tested", "differs", "not tested", "differs"]})
+        got = {k: v[0] for k, v in study_choice.classify(rows, ["base", "a"]).items()}
+        self.assertEqual(got, {"c0": "every reading", "c1": "none", "c2": "untested", "c3": "hinges"})
+
+
 @unittest.skipUnless(os.environ.get("DEM2D"), "DEM2D (the solver binary) not given")
 class ToyCampaign(unittest.TestCase):
     def test_scenes_runs_scorecard_report(self):
@@ -121,6 +156,13 @@ class ToyCampaign(unittest.TestCase):
             self.assertLess(page.index("<h2>Scorecard</h2>"), page.index("<table>"))
             self.assertLess(page.index("<table>"), page.index("The paper's figures"))
             self.assertIn("What each factor does", page)
+            self.assertIn("The choice of the paper profile", page)
+            with open(report / "choice.csv") as f:
+                choice = list(csv.DictReader(f))
+            self.assertEqual({r["configuration"] for r in choice}, configs)
+            self.assertLessEqual(sum(r["chosen"] == "yes" for r in choice), 1)
+            # the toy's W0 is not the paper's: no toy configuration is consistent with the stated numbers
+            self.assertTrue(all(r["consistent_with_stated_numbers"] == "no" and "W0" in r["inconsistent_with"] for r in choice))
             for fig in ("fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10"):
                 self.assertGreater((report / "figures" / f"{fig}.png").stat().st_size, 0, fig)
 

@@ -115,16 +115,17 @@ def work_to_reach(w, b, level):
 
 
 def late_rate_ratio(w, b):
-    """dB/dW over the last quarter of the work over that of the quarter before; None when B did not
-    grow over the last half, inf when it grew only in the last quarter."""
+    """dB/dW over the last quarter of the work over that of the quarter before; None unless B grew in
+    both quarters: a run whose breakage stopped (ratio 0) or only began (ratio inf) in the last half
+    measures its onset or a lull between a few breaks, not how the rate changes."""
     end = w[-1]
     if not end > 0:
         return None
     b2, b3, b4 = (interp(w, b, end * f) for f in (0.5, 0.75, 1.0))
     early, late = b3 - b2, b4 - b3
-    if early + late <= 0:
+    if not (early > 0 and late > 0):
         return None
-    return late / early if early > 0 else math.inf
+    return late / early
 
 
 def shear_zone(run):
@@ -180,7 +181,7 @@ def breakage_concave(runs, usable):
     for n in usable:
         r = late_rate_ratio(*curve(runs[n]))
         if r is None:
-            skipped.append(f"{n}: B did not grow over the last half of its work")
+            skipped.append(f"{n}: B did not grow in both of the last two quarters of its work")
         else:
             values.append(r)
             parts.append(f"{n} {r:.2f}")

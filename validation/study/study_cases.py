@@ -46,3 +46,19 @@ def load(scenes, runs, load_run):
         for name in meta["configuration"]:
             groups.setdefault((name, meta["seed"]), {})[meta["role"]] = run
     return configurations, groups, missing
+
+
+def preparations(scenes, runs):
+    """{configuration: [folder of each dense preparation with an output]} (the samples the
+    configuration's dense shear runs start from; their final state gives the bed height)."""
+    out = {}
+    for scene in sorted(Path(scenes).glob("*.toml")):
+        meta = read_meta(scene)
+        if not meta or meta["kind"] != "preparation" or not meta["role"].endswith("_dense"):
+            continue
+        folder = Path(runs) / scene.stem
+        if not (folder / "state_final.csv").exists():
+            continue
+        for name in meta["configuration"]:
+            out.setdefault(name, []).append(folder)
+    return out

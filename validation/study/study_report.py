@@ -14,6 +14,9 @@ reference_data/paper_claims.csv on each group (validation/shear/paper_comparison
                          seed of the configuration tested it inside the band (a sign claim: holds
                          for every seed), `differs` if a seed is outside, else `not tested`
   REPORT/per_seed.csv    the metric of every claim, configuration and seed, with its runs and notes
+  REPORT/choice.csv      per configuration: claims reproduced / differing / not tested, whether it is
+                         consistent with the paper's stated numbers (and with which not), the chosen one
+                         (validation/study/study_choice.py)
   REPORT/index.html      the scorecard as a coloured matrix (claims x configurations), the analogues
                          of the paper's Figures 4, 5-8, 9 and 10 for one configuration with seed
                          bands (gnuplot: validation/study/figures/), then what each factor does
@@ -35,9 +38,13 @@ REPO = HERE.parents[1]
 sys.path.insert(0, str(REPO / "validation" / "shear"))
 sys.path.insert(0, str(REPO / "reports"))
 sys.path.insert(0, str(HERE))
+import make_scenes  # noqa: E402
 import paper_comparisons as pc  # noqa: E402
 import study_cases  # noqa: E402
-from shear_metrics import Run  # noqa: E402
+import study_choice  # noqa: E402
+from shear_metrics import Run, read_meta  # noqa: E402
+
+ARGUMENT = HERE / "argument.md"   # the written argument (mechanisms), shown after the choice
 
 FIGURES = HERE / "figures"
 HEADER = ["claim", "configuration", "seeds", "mean", "low", "high", "band_low", "band_high", "verdict"]
@@ -245,7 +252,89 @@ def factors_html(rows, configurations, base="base"):
     return "\n".join(out) or "<p>No configuration varies a factor.</p>"
 
 
-def write_html(path, rows, order, claims, configurations, figures, config, missing, runs_dir):
+def bed_heights(preparations):
+    """{configuration: [top boundary y (m) of each dense preparation's final state]}."""
+    return {c: [float(read_meta(f / "state_final.csv")["wall top y_m"]) for f in folders] for c, folders in preparations.items()}
+
+
+def write_choice_csv(path, table, chosen):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["configuration", "reproduced", "differs", "not_tested", "consistent_with_stated_numbers", "chosen", "inconsistent_with"])
+        for c, t, ok, checks in table:
+            w.writerow([c, t["reproduced"], t["differs"], t["not tested"], "yes" if ok else "no", "yes" if c == chosen else "no",
+                        "; ".join(text for _, good, text in checks if not good)])
+
+
+def choice_html(table, chosen, classes, configurations):
+    out = ["<table><tr><th>configuration</th><th>factors varied</th><th>reproduced</th><th>differs</th><th>not tested</th>"
+           "<th>consistent with the paper's stated numbers</th></tr>"]
+    for c, t, ok, checks in table:
+        varied = ", ".join(f"{k} = {configurations[c][k]}" for k in configurations[c].get("varies", [])) or "(the base)"
+        why = "yes" if ok else "no: " + "; ".join(text for _, good, text in checks if not good)
+        mark = " <b>(chosen)</b>" if c == chosen else ""
+        out.append(f"<tr><th>{html.escape(c)}{mark}</th><td>{html.escape(varied)}</td><td>{t['reproduced']}</td><td>{t['differs']}</td>"
+                   f"<td>{t['not tested']}</td><td>{html.escape(why)}</td></tr>")
+    out.append("</table>")
+    out.append(f"<p>Rule (validation/study/study_choice.py): among the configurations consistent with the paper's stated numbers, the one "
+               f"with the most claims reproduced; a tie keeps the base. Chosen: <b>{html.escape(str(chosen))}</b>.</p>")
+    names = {"every reading": "Reproduced under every reading that tests it", "hinges": "Hinges on the reading (reproduced in some configurations, differs in others)",
+             "none": "Reproduced under no reading", "untested": "Tested under no reading"}
+    for cat, title in names.items():
+        mine = [(k, v) for k, v in classes.items() if v[0] == cat]
+        if not mine:
+            continue
+        out.append(f"<h3>{html.escape(title)} ({len(mine)})</h3><ul>")
+        for k, (_, rep, dif, unt) in mine:
+            bits = []
+            if rep:
+                bits.append("reproduced: " + ", ".join(rep))
+            if dif:
+                bits.append("differs: " + ", ".join(dif))
+            if unt:
+                bits.append("not tested: " + ", ".join(unt))
+            out.append(f"<li><b>{html.escape(k)}</b>: {html.escape('; '.join(bits))}</li>")
+        out.append("</ul>")
+    return "\n".join(out)
+
+
+def markdown_html(text):
+    """The argument file's small markdown: '## ' headings, '- ' items, blank-line paragraphs, `code`."""
+    import re
+    out, items, para = [], [], []
+
+    def inline(t):
+        return re.sub(r"`([^`]+)`", r"<code>\1</code>", re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", html.escape(t)))
+
+    def flush():
+        if para:
+            out.append("<p>" + inline(" ".join(para)) + "</p>")
+            para.clear()
+        if items:
+            out.append("<ul>" + "".join(f"<li>{inline(i)}</li>" for i in items) + "</ul>")
+            items.clear()
+    for line in text.splitlines():
+        if line.startswith("#"):
+            flush()
+            level = min(len(line) - len(line.lstrip("#")) + 1, 4)
+            out.append(f"<h{level}>{inline(line.lstrip('#').strip())}</h{level}>")
+        elif line.startswith("- "):
+            if para:
+                flush()
+            items.append(line[2:])
+        elif line.startswith("  ") and items:
+            items[-1] += " " + line.strip()
+        elif not line.strip():
+            flush()
+        else:
+            if items:
+                flush()
+            para.append(line.strip())
+    flush()
+    return "\n".join(out)
+
+
+def write_html(path, rows, order, claims, configurations, figures, config, missing, runs_dir, choice=""):
     levels = configurations.get(config, {})
     parts = [f"""<!DOCTYPE html><html><head><meta charset="utf-8"><title>dem2d reproduction study</title>
 <style>body{{font-family:sans-serif;max-width:1400px;margin:1em auto}} table{{border-collapse:collapse;margin:1em 0}}
@@ -258,6 +347,11 @@ number of seeds that tested it. <b>reproduced</b>: every seed inside the band (r
 no-damage twin, a case the configuration does not run). Metric definitions: validation/shear/paper_comparisons.py.
 The same numbers: scorecard.csv; per seed: per_seed.csv.</p>""",
              "<h2>Scorecard</h2>", matrix_html(rows, order, claims)]
+    if choice:
+        parts.append("<h2>The choice of the paper profile, and what holds under which reading</h2>")
+        parts.append(choice)
+    if ARGUMENT.exists():
+        parts.append(markdown_html(ARGUMENT.read_text(encoding="utf-8")))
     if missing:
         parts.append(f"<p><b>Shear cases without outputs ({len(missing)}):</b> {html.escape(', '.join(missing))}</p>")
     parts.append(f"<h2>The paper's figures for configuration {html.escape(config)}</h2><p>Factors: "
@@ -276,7 +370,7 @@ def main():
     ap.add_argument("--runs", required=True)
     ap.add_argument("--report", required=True)
     ap.add_argument("--scenes", help="default validation/shear/scenes/<name of the runs folder>")
-    ap.add_argument("--configuration", default="base", help="the configuration whose figures are shown")
+    ap.add_argument("--configuration", help="the configuration whose figures are shown (default: the chosen one)")
     args = ap.parse_args()
     runs_dir = Path(args.runs)
     scenes = Path(args.scenes) if args.scenes else REPO / "validation" / "shear" / "scenes" / runs_dir.name
@@ -292,7 +386,13 @@ def main():
     report.mkdir(parents=True, exist_ok=True)
     write_csv(report / "scorecard.csv", rows)
     write_per_seed(report / "per_seed.csv", per)
-    config = args.configuration if args.configuration in configurations else order[0]
+    stated = study_choice.stated_numbers(make_scenes.PAPER)
+    heights = bed_heights(study_cases.preparations(scenes, runs_dir))
+    checks = {c: study_choice.consistency(configurations[c], heights.get(c, []), stated) for c in order}
+    chosen, table = study_choice.choose(rows, order, checks)
+    classes = study_choice.classify(rows, order)
+    write_choice_csv(report / "choice.csv", table, chosen)
+    config = args.configuration if args.configuration in configurations else chosen or order[0]
     data = report / "data"
     figs = []
     damage_roles = [f"{g}_{s}_{b}_damage" for g in pc.GRAINS for s in pc.STATES for b in pc.BCS]
@@ -315,10 +415,12 @@ def main():
         figs.append(("fig10", "Dense media: breakage at a decreasing rate? (cf. Figure 10)", "Dense samples, CS thick and CV thin.",
                      FIGURES / "breakage_band.gp", data / "fig10"))
     figures = render(figs, report)
-    write_html(report / "index.html", rows, order, claims, configurations, figures, config, missing, runs_dir)
+    write_html(report / "index.html", rows, order, claims, configurations, figures, config, missing, runs_dir,
+               choice_html(table, chosen, classes, configurations))
     counts = {v: sum(r["verdict"] == v for r in rows) for v in pc.VERDICTS}
     print(f"study_report: {len(rows)} scorecard rows ({', '.join(f'{n} {v}' for v, n in counts.items())}) over "
-          f"{len(order)} configurations, {len(groups)} configuration-seeds; {len(missing)} shear cases without outputs; {report}/index.html")
+          f"{len(order)} configurations, {len(groups)} configuration-seeds; {len(missing)} shear cases without outputs; "
+          f"chosen configuration {chosen}; {report}/index.html")
     return 0
 
 
