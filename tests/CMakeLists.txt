@@ -119,3 +119,10 @@ add_test(NAME study.machinery
                  python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/study -p "test_*.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(study.machinery PROPERTIES LABELS "report;study" TIMEOUT 600)
+
+# The solver's folders include only downwards: the layer table of docs/architecture.md, read by
+# tests/architecture/check_layers.py (and the check tested on a tree with an upward include).
+add_test(NAME architecture.layers
+         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/architecture -p "test_*.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture.layers PROPERTIES LABELS "fast" TIMEOUT 60)

@@ -10,6 +10,7 @@
 #include "bench/bench_scene.hpp"
 #include "bench/cluster_bench_scene.hpp"
 #include "io/disc_state_csv.hpp"
+#include "snapshot/disc_rows.hpp"
 #include "io/json.hpp"
 #include "io/text_file.hpp"
 
@@ -71,7 +72,7 @@ void write_bench_state(const std::string& dir, const Simulation& sim, const benc
   meta["wall top y_m"] = Json::number(sim.walls[1].oy);
   meta["bench"] = "dem2d bench settled and sheared packing; law kn = kt = 1.2e6 N/m, mu = 0.4, zeta = 0.05, rho 2650, t 1 mm";
   const std::string path = (std::filesystem::path(dir) / ("bench_state_N" + std::to_string(spec.discs) + ".csv")).string();
-  write_file_atomic(path, disc_state_csv(sim, meta));
+  write_file_atomic(path, disc_state_csv(disc_rows(sim), sim.ledger.sliding_work, meta));
   std::fprintf(stderr, "bench: settled state written to %s\n", path.c_str());
 }
 

@@ -7,7 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/usage.hpp"
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 
 int main(int argc, char** argv) {
   std::vector<std::string> args = dem2d::split_equals(std::vector<std::string>(argv + 1, argv + argc));

@@ -158,10 +158,6 @@ std::string default_table1_path() {
   return std::string(DEM2D_SOURCE_DIR) + "/reference_data/table1_declustering.csv";
 }
 
-std::string default_table2_path() {
-  return std::string(DEM2D_SOURCE_DIR) + "/reference_data/table2_disc_diameters.csv";
-}
-
 std::string default_angularity_lees_path() {
   return std::string(DEM2D_SOURCE_DIR) + "/reference_data/angularity_lees.csv";
 }

@@ -48,7 +48,6 @@ std::vector<AngularityRow> load_angularity_lees(const std::string& path);
 
 // Paths inside the source tree (compile definition DEM2D_SOURCE_DIR of dem2d_lib).
 std::string default_table1_path();
-std::string default_table2_path();
 std::string default_angularity_lees_path();
 
 }  // namespace dem2d::clusters

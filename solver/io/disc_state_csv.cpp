@@ -6,8 +6,7 @@
 #include <sstream>
 
 #include "io/text_file.hpp"
-#include "scene/input_error.hpp"
-#include "sim/simulation.hpp"
+#include "io/input_error.hpp"
 
 namespace dem2d {
 
@@ -92,21 +91,18 @@ DiscStateFile read_disc_state(const std::string& path) {
   return f;
 }
 
-std::string disc_state_csv(const Simulation& sim, const std::map<std::string, std::string>& meta) {
+std::string disc_state_csv(const std::vector<DiscSpec>& discs, double sliding_work_total_J, const std::map<std::string, std::string>& meta) {
   std::string out = "# dem2d disc state\n# units: x y m, theta rad, vx vy m/s, omega rad/s, radius m, sliding_work J; velocities at whole steps\n";
   for (const auto& kv : meta) out += "# " + kv.first + " = " + kv.second + "\n";
   char total[64];  // the ledger's total (Eq. 2, once per contact), which [discs_file] sliding_work = "keep" continues
-  std::snprintf(total, sizeof total, "# sliding_work_total_J = %.17g\n", sim.ledger.sliding_work);
+  std::snprintf(total, sizeof total, "# sliding_work_total_J = %.17g\n", sliding_work_total_J);
   out += total;
   out += "id,x,y,theta,vx,vy,omega,radius,cluster,sliding_work,x_image\n";
-  const Discs& d = sim.discs;
-  const auto& index = sim.index_of_id();
   char buf[512];
-  for (std::size_t id = 0; id < d.size(); ++id) {
-    const std::size_t i = static_cast<std::size_t>(index[id]);
-    std::snprintf(buf, sizeof buf, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%d\n", id, d.x[i], d.y[i],
-                  d.theta[i], sim.vx_now(i), sim.vy_now(i), sim.omega_now(i), d.radius[i], d.cluster[i],
-                  d.sliding_work[i], d.x_image[i]);
+  for (std::size_t id = 0; id < discs.size(); ++id) {
+    const DiscSpec& d = discs[id];
+    std::snprintf(buf, sizeof buf, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%d\n", id, d.x, d.y, d.theta, d.vx, d.vy,
+                  d.omega, d.radius, d.cluster, d.sliding_work, d.x_image);
     out += buf;
   }
   return out;

@@ -10,11 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "scene/scene.hpp"
+#include "core/disc_spec.hpp"
 
 namespace dem2d {
-
-class Simulation;
 
 struct DiscStateFile {
   std::map<std::string, std::string> meta;  // from "# key = value" lines
@@ -23,6 +21,7 @@ struct DiscStateFile {
 
 // Throws InputError naming the file, line and column.
 DiscStateFile read_disc_state(const std::string& path);
-std::string disc_state_csv(const Simulation& sim, const std::map<std::string, std::string>& meta);
+// The file of `discs` (row k is disc id k), the run's total sliding work (Eq. 2) and the metadata lines.
+std::string disc_state_csv(const std::vector<DiscSpec>& discs, double sliding_work_total_J, const std::map<std::string, std::string>& meta);
 
 }  // namespace dem2d

@@ -52,6 +52,5 @@ Json& Json::field(const std::string& key, long long v) { prefix(key); out_ += st
 Json& Json::field(const std::string& key, bool v) { prefix(key); out_ += v ? "true" : "false"; return *this; }
 Json& Json::field(const std::string& key, const std::string& v) { prefix(key); out_ += quote(v); return *this; }
 Json& Json::null_field(const std::string& key) { prefix(key); out_ += "null"; return *this; }
-Json& Json::raw_field(const std::string& key, const std::string& json) { prefix(key); out_ += json; return *this; }
 
 }  // namespace dem2d

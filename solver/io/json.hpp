@@ -20,7 +20,6 @@ class Json {
   Json& field(const std::string& key, const std::string& v);
   Json& field(const std::string& key, const char* v) { return field(key, std::string(v)); }
   Json& null_field(const std::string& key);
-  Json& raw_field(const std::string& key, const std::string& json);
   const std::string& str() const { return out_; }
   static std::string quote(const std::string& s);
   static std::string number(double v);

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 
 namespace dem2d {
 

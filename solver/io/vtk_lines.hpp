@@ -1,6 +1,6 @@
 #pragma once
 // VTK XML PolyData (.vtp) of line cells: points, each cell a polyline through some of them, and
-// per-cell data arrays. Shared by the force-chain and wall frames (io/vtk_forces.hpp, io/vtk_walls.hpp).
+// per-cell data arrays. Shared by the force-chain and wall frames (snapshot/vtk_forces.hpp, snapshot/vtk_walls.hpp).
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -16,8 +16,7 @@ std::string RestMeasure::describe() const {
   return b;
 }
 
-RestMeasure measure_rest(Simulation& sim) {
-  sim.observe();
+RestMeasure measure_rest(const Simulation& sim) {
   RestMeasure m;
   const auto& d = sim.discs;
   // over the free discs: the unbalanced force, and the translational kinetic energy (a disc spinning

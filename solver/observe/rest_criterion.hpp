@@ -13,17 +13,11 @@
 // measure of DEM codes (e.g. Itasca's mean-force ratio); thresholds are scene keys ([stop]).
 #include <string>
 
+#include "scene/rest_thresholds.hpp"
+
 namespace dem2d {
 
 class Simulation;
-
-struct RestCriterion {
-  bool enabled = false;
-  double max_unbalanced_force_ratio = 1e-3;
-  double max_kinetic_energy_ratio = 1e-5;
-  double max_servo_force_error = 0.01;
-  double min_time = 0;  // s: not before this time
-};
 
 struct RestMeasure {
   double unbalanced_force_ratio = 0, kinetic_energy_ratio = 0, servo_force_error = 0;
@@ -34,7 +28,7 @@ struct RestMeasure {
   std::string describe() const;
 };
 
-// Measures the current step (observes the simulation first).
-RestMeasure measure_rest(Simulation& sim);
+// Measures the current step of an observed simulation (call sim.observe() first).
+RestMeasure measure_rest(const Simulation& sim);
 
 }  // namespace dem2d

@@ -4,7 +4,7 @@
 
 #include "io/binary_stream.hpp"
 #include "run/crc32.hpp"
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 
 namespace dem2d {
 

@@ -15,7 +15,7 @@
 
 #include "io/json.hpp"
 #include "io/text_file.hpp"
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 
 namespace dem2d {
 

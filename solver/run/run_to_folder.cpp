@@ -10,7 +10,7 @@
 #include <memory>
 
 #include "io/text_file.hpp"
-#include "io/vtk_collection.hpp"
+#include "snapshot/vtk_collection.hpp"
 #include "observe/layer_profile.hpp"
 #include "observe/rest_criterion.hpp"
 #include "run/breakage_events_csv.hpp"
@@ -21,7 +21,7 @@
 #include "run/summary_json.hpp"
 #include "run/timeseries_columns.hpp"
 #include "run/timeseries_file.hpp"
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 #include "sim/blow_up_rule.hpp"
 #include "sim/build_simulation.hpp"
 
@@ -57,8 +57,8 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
   RestMeasure rest_now;
   const Columns columns = timeseries_columns(sim, initial, s.rest.enabled ? &rest_now : nullptr);
   auto observe_row = [&]() {
-    if (s.rest.enabled) rest_now = measure_rest(sim);
     sim.observe();
+    if (s.rest.enabled) rest_now = measure_rest(sim);
     return row_line(columns);
   };
   TimeSeriesFile series;
@@ -125,7 +125,7 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
       write_state(folder, WriteMode::now, s, layer_ref, sim, state_suffix(state_times[next_state]));
       ++next_state;
     }
-    if (s.vtk_interval > 0 && k % s.vtk_interval == 0) {  // discs, force chains and walls (io/vtk_collection.hpp)
+    if (s.vtk_interval > 0 && k % s.vtk_interval == 0) {  // discs, force chains and walls (snapshot/vtk_collection.hpp)
       sim.observe();
       for (const auto& [name, text] : vtk_frame(sim, k, s.dt)) folder.write(name, text);
     }

@@ -2,8 +2,9 @@
 
 #include <map>
 
-#include "io/clusters_file.hpp"
+#include "snapshot/clusters_file.hpp"
 #include "io/disc_state_csv.hpp"
+#include "snapshot/disc_rows.hpp"
 #include "io/json.hpp"
 #include "sim/contact_state.hpp"
 #include "run/timeseries.hpp"
@@ -31,7 +32,7 @@ void write_state(RunFolder& folder, WriteMode mode, const Scene& s, const LayerR
   auto put = [&](const std::string& name, const std::string& content) {
     mode == WriteMode::now ? folder.write(name, content) : folder.stage(name, content);
   };
-  put("state_" + suffix + ".csv", disc_state_csv(at, state_meta(at, s)));
+  put("state_" + suffix + ".csv", disc_state_csv(disc_rows(at), at.ledger.sliding_work, state_meta(at, s)));
   if (!at.clusters.clusters.empty()) put("clusters_" + suffix + ".toml", clusters_toml(at));
   if (s.layers > 0) put("layers_" + suffix + ".csv", layer_profile_csv(layer_profile(at, layer_ref, s.layers), at.time()));
   // the contacts, bonds and contact history of the state ([discs_file] contacts_path reads it back)

@@ -7,7 +7,7 @@ namespace dem2d {
 
 namespace {
 
-// observe/energy_ledger.hpp; without the energy audit ([output] energy_audit = false) the
+// sim/energy_ledger.hpp; without the energy audit ([output] energy_audit = false) the
 // dissipation totals and the residual are not measured, and their columns are left out
 ColumnGroup energy_columns(const Simulation& sim) {
   const bool audit = sim.settings.energy_audit;

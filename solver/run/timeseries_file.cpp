@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "run/crc32.hpp"
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 
 namespace dem2d {
 

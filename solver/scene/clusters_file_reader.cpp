@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "io/text_file.hpp"
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 #include "scene/toml_reader.hpp"
 
 namespace dem2d {

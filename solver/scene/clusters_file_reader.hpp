@@ -1,5 +1,5 @@
 #pragma once
-// Reads a clusters file (format: io/clusters_file.hpp) for the discs of a [discs_file]: adds its
+// Reads a clusters file (format: snapshot/clusters_file.hpp) for the discs of a [discs_file]: adds its
 // clusters to scene.clusters and its bonds (with their rest lengths) to scene.bonds. `first_disc`
 // is the scene index of the state file's disc id 0; `file_discs` how many discs the state file has.
 // Throws InputError naming the file, line and key.

@@ -8,18 +8,12 @@
 #include "boundaries/wall.hpp"
 #include "clusters/declustering.hpp"
 #include "contact/contact_law.hpp"
+#include "core/disc_spec.hpp"
 #include "damage/damage_settings.hpp"
 #include "io/contacts_csv.hpp"
-#include "observe/rest_criterion.hpp"
+#include "scene/rest_thresholds.hpp"
 
 namespace dem2d {
-
-struct DiscSpec {
-  double x = 0, y = 0, theta = 0, vx = 0, vy = 0, omega = 0, radius = 0;
-  double sliding_work = 0;
-  int cluster = -1;
-  int x_image = 0;
-};
 
 struct Scene {
   std::string file, name;
@@ -67,7 +61,7 @@ struct Scene {
   std::vector<double> state_times;  // s
   long vtk_interval = 0;       // steps; 0: no VTK
   int layers = 0;              // layer profiles (observe/layer_profile.hpp); 0: none
-  bool energy_audit = true;    // dissipation totals and the energy residual (observe/energy_ledger.hpp)
+  bool energy_audit = true;    // dissipation totals and the energy residual (sim/energy_ledger.hpp)
   long checkpoint_interval = 0;  // steps between checkpoints (a multiple of output_interval); 0: default
   bool contacts_output = true;  // a contacts file beside every written disc state
   // [stop]

@@ -11,7 +11,7 @@
 
 #include "contact/neighbour_list.hpp"
 #include "core/time_step.hpp"
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 
 namespace dem2d {
 

@@ -17,7 +17,7 @@
 #include "io/json.hpp"
 #include "io/text_file.hpp"
 #include "scene/glue.hpp"
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_checks.hpp"
 #include "scene/sample_generation.hpp"

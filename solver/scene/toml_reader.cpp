@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 
 namespace dem2d {
 

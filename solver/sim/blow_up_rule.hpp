@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "boundaries/wall.hpp"
-#include "observe/energy_ledger.hpp"
+#include "sim/energy_ledger.hpp"
 
 namespace dem2d {
 

@@ -16,7 +16,7 @@
 #include <set>
 #include <sstream>
 
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 #include "sim/simulation.hpp"
 
 namespace dem2d {

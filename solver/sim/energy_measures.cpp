@@ -1,4 +1,4 @@
-// Energies and contact counts of the current (observed) step; see observe/energy_ledger.hpp.
+// Energies and contact counts of the current (observed) step; see sim/energy_ledger.hpp.
 #include <cmath>
 
 #include "sim/simulation.hpp"

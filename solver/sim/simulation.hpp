@@ -24,7 +24,7 @@
 #include "contact/neighbour_list.hpp"
 #include "core/discs.hpp"
 #include "io/contacts_csv.hpp"
-#include "observe/energy_ledger.hpp"
+#include "sim/energy_ledger.hpp"
 
 namespace dem2d {
 
@@ -92,8 +92,6 @@ class Simulation {
 
   // Glues discs (persistent ids) to wall w: from now on they move with it, without rotation.
   void glue(std::size_t w, const std::vector<std::int32_t>& ids);
-  // Persistent ids of the discs touching wall w now.
-  std::vector<std::int32_t> discs_touching_wall(std::size_t w) const;
 
   // Valid after observe(): whole-step velocities and forces of disc i (a glued disc: its wall's).
   double vx_now(std::size_t i) const { return discs.glued[i] ? discs.vx[i] : discs.vx[i] + 0.5 * settings.dt * (force_[i].fx * discs.inv_mass[i] + settings.gx); }

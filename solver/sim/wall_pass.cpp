@@ -151,17 +151,6 @@ void Simulation::glue(std::size_t w, const std::vector<std::int32_t>& ids) {
   place_glued_discs();
 }
 
-std::vector<std::int32_t> Simulation::discs_touching_wall(std::size_t w) const {
-  std::vector<std::int32_t> ids;
-  WallTouch touch[kSlots];
-  for (const std::int32_t ii : wall_candidates_[w]) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    if (wall_touches(walls[w], settings.periodic_width, discs.x[i], discs.y[i], discs.radius[i], touch, kSlots) > 0)
-      ids.push_back(discs.id[i]);
-  }
-  return ids;
-}
-
 // Glued discs and walls have no weight: a wall's motion (prescribed, servo, or M a_n = (F_load +
 // F_discs) . n for a load wall) never includes gravity, so neither does the work booked. The kick
 // adds gravity's power m g . v_{n+1/2} of every disc (cheapest in its loop); this takes the glued

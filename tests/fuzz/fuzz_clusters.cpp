@@ -4,7 +4,7 @@
 // outcome for bad input. Any other exception escaping, a crash or a sanitizer report is a finding.
 #include "fuzz_input_file.hpp"
 #include "scene/clusters_file_reader.hpp"
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string& path = fuzz::write_input("clusters", ".toml", data, size);

@@ -2,7 +2,7 @@
 // dem2d::load_scene; a refusal (dem2d::InputError) is the expected outcome for bad input. Any other
 // exception escaping, a crash or a sanitizer report is a finding. Built by tests/fuzz/run_fuzz.sh.
 #include "fuzz_input_file.hpp"
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 #include "scene/scene.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

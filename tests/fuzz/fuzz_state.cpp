@@ -3,7 +3,7 @@
 // Any other exception escaping, a crash or a sanitizer report is a finding. Built by run_fuzz.sh.
 #include "fuzz_input_file.hpp"
 #include "io/disc_state_csv.hpp"
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string& path = fuzz::write_input("state", ".csv", data, size);

@@ -7,7 +7,7 @@
 #include <numeric>
 
 #include "extremes/extreme_scene.hpp"
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 
 using namespace dem2d;
 using namespace dem2d::extremes;

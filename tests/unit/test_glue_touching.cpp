@@ -11,7 +11,7 @@
 #include <fstream>
 #include <string>
 
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 #include "scene/scene.hpp"
 #include "sim/build_simulation.hpp"
 

@@ -4,7 +4,7 @@
 #include "run/checkpoint_file.hpp"
 #include "run/crc32.hpp"
 #include "run/timeseries.hpp"
-#include "scene/input_error.hpp"
+#include "io/input_error.hpp"
 
 using namespace dem2d;
 

@@ -13,7 +13,8 @@
 
 #include "core/time_step.hpp"
 #include "io/disc_state_csv.hpp"
-#include "scene/input_error.hpp"
+#include "snapshot/disc_rows.hpp"
+#include "io/input_error.hpp"
 #include "scene/scene.hpp"
 #include "scene/step_presets.hpp"
 #include "sim/build_simulation.hpp"
@@ -477,7 +478,7 @@ BOOST_AUTO_TEST_CASE(state_csv_reads_back_bit_for_bit) {
   Simulation sim = build_simulation(scene);
   BOOST_REQUIRE(sim.advance(1234));
   sim.observe();
-  const std::string csv = disc_state_csv(sim, {{"time_s", "0.0123"}, {"step", "1234"}});
+  const std::string csv = disc_state_csv(disc_rows(sim), sim.ledger.sliding_work, {{"time_s", "0.0123"}, {"step", "1234"}});
   write("state.csv", csv);
   const std::string t2 = replace(kBase, "[[disc]]\nx_m = 0.0\ny_m = 2.0e-4\nradius_m = 1.5e-4\n\n"
                                         "[[disc]]\nx_m = 5.0e-4\ny_m = 2.0e-4\nradius_m = 1.0e-4\nvx_m_s = -0.1\n",

@@ -18,7 +18,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from shear_metrics import Run  # noqa: E402
+from shear_metrics import Run, load_runs, shear_cases  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 GOLDEN = REPO / "reference_data" / "golden"
@@ -79,7 +79,6 @@ def bless(runs, profile):
 
 
 def main():
-    from shear_report import load_runs, shear_cases
     ap = argparse.ArgumentParser(description="bless the golden regression values of a shear campaign")
     ap.add_argument("--bless", action="store_true", required=True)
     ap.add_argument("--runs", required=True)

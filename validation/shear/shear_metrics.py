@@ -83,6 +83,20 @@ class Run:
         return max(abs(v) for v in self.column("energy_residual_rel"))
 
 
+def load_runs(runs_dir):
+    """{folder name: Run} of the finished runs (summary.json and timeseries.csv) in a campaign's folder."""
+    runs = {}
+    for d in sorted(Path(runs_dir).iterdir()):
+        if d.is_dir() and (d / "summary.json").exists() and (d / "timeseries.csv").exists():
+            runs[d.name] = Run(d)
+    return runs
+
+
+def shear_cases(runs):
+    """The shear runs of a shear campaign (names <type>_<state>_<bc>_<damage>[...]), not its preparations."""
+    return {n: r for n, r in runs.items() if n.count("_") >= 3}
+
+
 def sample_geometry(state_csv, width, tooth_height, thickness=1e-3):
     """Height and solid fraction of a prepared sample from its final state file.
 

@@ -30,7 +30,7 @@ import make_scenes  # noqa: E402
 import golden  # noqa: E402
 import paper_comparisons  # noqa: E402
 from report_checks import Checks  # noqa: E402
-from shear_metrics import Run, cross_section, read_csv, read_meta, sample_geometry, stress_kPa, stress_ratio  # noqa: E402
+from shear_metrics import Run, cross_section, load_runs, read_csv, read_meta, sample_geometry, shear_cases, stress_kPa, stress_ratio  # noqa: E402,F401
 
 REPO = Path(__file__).resolve().parents[2]
 ISSUE = "issue 'interface shear test'"
@@ -40,18 +40,6 @@ SECTION = "shear"
 # Checks of properties that hold by construction (a fixed boundary, a partition, glued discs, resume
 # bit-identity): marked "invariant" in results.json, counted apart from the comparisons in the report.
 INVARIANTS = {"top_fixed", "layers_partition", "glued_exact", "resume_bit_identical"}
-
-
-def load_runs(runs_dir):
-    runs = {}
-    for d in sorted(Path(runs_dir).iterdir()):
-        if d.is_dir() and (d / "summary.json").exists() and (d / "timeseries.csv").exists():
-            runs[d.name] = Run(d)
-    return runs
-
-
-def shear_cases(runs):
-    return {n: r for n, r in runs.items() if n.count("_") >= 3}
 
 
 # tau / sigma_n is left out (NaN) where the normal force is below this fraction of the run's peak normal force
@@ -133,7 +121,7 @@ def check_shear(ck, runs, profile, root):
                         "constant volume: the top boundary is held fixed (paper section IV)", f"{ISSUE} check 3: exactly zero")
         res = r.max_abs_energy_residual()
         ck.at_most(name, "energy_audit", f"{name}: largest |energy audit residual| over the run", res, 1e-3, "-",
-                   "kinetic + elastic + dissipated = initial + external work (observe/energy_ledger.hpp)", f"{ISSUE} check 4: below 1e-3 of the input")
+                   "kinetic + elastic + dissipated = initial + external work (sim/energy_ledger.hpp)", f"{ISSUE} check 4: below 1e-3 of the input")
         n_layer = sum(int(row["discs"]) for row in r.layers)
         ck.absolute(name, "layers_partition", f"{name}: discs in the 10 layers minus discs in the run", n_layer - r.summary["discs"], 0, 0, "discs",
                     "every disc in exactly one layer (observe/layer_profile.hpp)", f"{ISSUE} check 7: exact")

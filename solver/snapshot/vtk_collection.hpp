@@ -1,7 +1,7 @@
 #pragma once
 // A run's VTK frames and their ParaView collection (run.pvd).
-// Every frame at step k is three files: vtk/discs_<k>.vtp (io/vtk_writer.hpp), vtk/forces_<k>.vtp
-// (io/vtk_forces.hpp) and vtk/walls_<k>.vtp (io/vtk_walls.hpp), <k> nine digits; its time is k dt.
+// Every frame at step k is three files: vtk/discs_<k>.vtp (snapshot/vtk_writer.hpp), vtk/forces_<k>.vtp
+// (snapshot/vtk_forces.hpp) and vtk/walls_<k>.vtp (snapshot/vtk_walls.hpp), <k> nine digits; its time is k dt.
 // run.pvd lists them as parts 0, 1, 2 of each time step, so ParaView opens the run as one time
 // series with three blocks.
 #include <string>

@@ -1,13 +1,13 @@
-#include "io/vtk_collection.hpp"
+#include "snapshot/vtk_collection.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <tuple>
 
-#include "io/vtk_forces.hpp"
-#include "io/vtk_walls.hpp"
-#include "io/vtk_writer.hpp"
+#include "snapshot/vtk_forces.hpp"
+#include "snapshot/vtk_walls.hpp"
+#include "snapshot/vtk_writer.hpp"
 
 namespace dem2d {
 namespace {

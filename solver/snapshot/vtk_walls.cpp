@@ -1,4 +1,4 @@
-#include "io/vtk_walls.hpp"
+#include "snapshot/vtk_walls.hpp"
 
 #include <algorithm>
 #include <cmath>

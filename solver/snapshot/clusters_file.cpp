@@ -1,4 +1,4 @@
-#include "io/clusters_file.hpp"
+#include "snapshot/clusters_file.hpp"
 
 #include "io/json.hpp"
 #include "sim/simulation.hpp"

@@ -1,4 +1,4 @@
-#include "io/vtk_writer.hpp"
+#include "snapshot/vtk_writer.hpp"
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-#include "io/vtk_forces.hpp"
+#include "snapshot/vtk_forces.hpp"
 
 #include <cmath>
 
