@@ -216,12 +216,13 @@ def discs_file(profile, case, clusters, extra=()):
 
 
 def loose_scene(profile, p, grain, name=None, seed=None):
-    """Preparation, loose; p may set prep_friction (the friction while consolidating, default the paper's)
-    and servo_max_speed_m_s (the platen's approach speed)."""
+    """Preparation, loose; p may set prep_friction (the friction while consolidating, default the paper's),
+    servo_max_speed_m_s (the platen's approach speed) and prepare_max_duration_s (a slower platen needs
+    longer to reach the sample)."""
     h = tooth_height(p)
     name = name or f"{grain}_loose"
     text = header(profile, name, f"Sample preparation, loose: {p['grains']} {grain} grains at random, consolidated until at rest.")
-    text += blocks_common(p, name, "loose sample: random grains consolidated by the top boundary", COMMON["prepare_max_duration_s"],
+    text += blocks_common(p, name, "loose sample: random grains consolidated by the top boundary", p.get("prepare_max_duration_s", COMMON["prepare_max_duration_s"]),
                           p.get("prep_friction", PAPER["friction"]))
     text += f"""
 [[sample]]

@@ -52,7 +52,10 @@ PAPER_LOAD = ms.PAPER["normal_force_N"] / ms.PAPER["width_m"]
 
 # factor names (the keys of a configuration) and the base's levels
 BASE = {"size_scale": 2.0, "grains_per_15mm": 500, "W0_J_m3": 1e7, "load_N_per_m": PAPER_LOAD, "preparation": "paper"}
-PREPARATIONS = {"paper": {}, "friction_0.2": {"prep_friction": 0.2}, "platen_0.05_m_s": {"servo_max_speed_m_s": 0.05}}
+# the slow platen covers the ~15 mm above the loose grains in 0.3 s, the paper preparation's whole
+# allowance (measured: it had just met the sample at 0.3 s, 2.9 N of 16 N); it may take 1 s
+PREPARATIONS = {"paper": {}, "friction_0.2": {"prep_friction": 0.2},
+                "platen_0.05_m_s": {"servo_max_speed_m_s": 0.05, "prepare_max_duration_s": 1.0}}
 
 
 def full(grain):
@@ -310,8 +313,10 @@ def write(texts, folder, check):
             print("scenes out of date with make_study_scenes.py:\n  " + "\n  ".join(stale), file=sys.stderr)
         return 1 if stale else 0
     folder.mkdir(parents=True, exist_ok=True)
-    for n, t in texts.items():
-        (folder / f"{n}.toml").write_text(t)
+    for n, t in texts.items():   # only the changed ones: a campaign reruns a case whose scene is newer
+        path = folder / f"{n}.toml"
+        if not path.exists() or path.read_text() != t:
+            path.write_text(t)
     for n in existing - set(texts):
         (folder / f"{n}.toml").unlink()
     return 0
