@@ -81,5 +81,8 @@ inline double contact_elastic_energy(double delta, double xi, const ContactLaw& 
 
 // Dashpot coefficient for a damping ratio: c = 2 zeta sqrt(k m_eff).
 inline double dashpot(double zeta, double k, double m_eff) { return 2.0 * zeta * std::sqrt(k * m_eff); }
+// The same per unit sqrt(m_eff), c / sqrt(m_eff) = 2 zeta sqrt(k): the force passes keep sqrt(m_eff)
+// per pair and multiply (a pass's constant, so the pair loop takes no square root).
+inline double dashpot_per_root_mass(double zeta, double k) { return 2.0 * zeta * std::sqrt(k); }
 
 }  // namespace dem2d

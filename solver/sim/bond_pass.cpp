@@ -14,7 +14,7 @@ void Simulation::bond_forces() {
   if (bond_meff_sqrt_.size() != nb) index_pair_masses();  // bonds edited without a rebuild
   const double dt = force_dt_, w = settings.periodic_width, half_w = 0.5 * w;
   const double kn = bonds.kn, kt = bonds.kt, olim = settings.max_overlap_fraction;
-  const double cn0 = 2.0 * bonds.zeta_n * std::sqrt(kn), ct0 = 2.0 * bonds.zeta_t * std::sqrt(kt);
+  const double cn0 = dashpot_per_root_mass(bonds.zeta_n, kn), ct0 = dashpot_per_root_mass(bonds.zeta_t, kt);
   const std::int32_t* bi = bonds.i.data();
   const std::int32_t* bj = bonds.j.data();
   const double* rest = bonds.rest_length.data();

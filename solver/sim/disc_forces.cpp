@@ -19,7 +19,7 @@ void Simulation::disc_forces() {
   const double* msq = pair_meff_sqrt_.data();
   const ContactLaw law = settings.disc_law;
   const double dt = force_dt_, w = settings.periodic_width, half_w = 0.5 * w;
-  const double cn0 = 2.0 * law.zeta_n * std::sqrt(law.kn), ct0 = 2.0 * law.zeta_t * std::sqrt(law.kt);
+  const double cn0 = dashpot_per_root_mass(law.zeta_n, law.kn), ct0 = dashpot_per_root_mass(law.zeta_t, law.kt);
   const double olim = settings.max_overlap_fraction;
   double friction = 0, sliding = 0, viscous = 0;
   for (std::size_t i = 0; i < n; ++i) {

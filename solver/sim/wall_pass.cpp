@@ -14,7 +14,7 @@ void Simulation::wall_forces() {
   for (std::size_t w = 0; w < walls.size(); ++w) {
     Wall& wl = walls[w];
     const ContactLaw& law = wl.law;
-    const double cn0 = 2.0 * law.zeta_n * std::sqrt(law.kn), ct0 = 2.0 * law.zeta_t * std::sqrt(law.kt);
+    const double cn0 = dashpot_per_root_mass(law.zeta_n, law.kn), ct0 = dashpot_per_root_mass(law.zeta_t, law.kt);
     double wfx = 0, wfy = 0;
     int contacts = 0;
     for (const std::int32_t ii : wall_candidates_[w]) {
