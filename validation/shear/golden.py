@@ -18,7 +18,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from shear_metrics import Run, load_runs, shear_cases  # noqa: E402
+from shear_metrics import load_runs, shear_cases  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 GOLDEN = REPO / "reference_data" / "golden"

@@ -30,7 +30,7 @@ import make_scenes  # noqa: E402
 import golden  # noqa: E402
 import paper_comparisons  # noqa: E402
 from report_checks import Checks  # noqa: E402
-from shear_metrics import Run, cross_section, load_runs, read_csv, read_meta, sample_geometry, shear_cases, stress_kPa, stress_ratio  # noqa: E402,F401
+from shear_metrics import cross_section, load_runs, read_csv, read_meta, sample_geometry, shear_cases, stress_kPa, stress_ratio  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 ISSUE = "issue 'interface shear test'"

@@ -49,12 +49,12 @@ def load(scenes, runs, load_run):
 
 
 def preparations(scenes, runs):
-    """{configuration: [folder of each dense preparation with an output]} (the samples the
-    configuration's dense shear runs start from; their final state gives the bed height)."""
+    """{configuration: [folder of each preparation with an output]} (the samples the configuration's
+    shear runs start from, loose and dense; their final state gives the bed height)."""
     out = {}
     for scene in sorted(Path(scenes).glob("*.toml")):
         meta = read_meta(scene)
-        if not meta or meta["kind"] != "preparation" or not meta["role"].endswith("_dense"):
+        if not meta or meta["kind"] != "preparation":
             continue
         folder = Path(runs) / scene.stem
         if not (folder / "state_final.csv").exists():

@@ -26,7 +26,7 @@ def stated_numbers(paper):
 
 def consistency(levels, heights, stated):
     """[(what, ok, text)] of one configuration: its factor levels and the measured height of its
-    dense preparations (heights: top boundary y in m, one per dense sample; may be empty)."""
+    prepared samples (heights: top boundary y in m, one per sample, loose and dense; may be empty)."""
     out = [("W0", levels["W0_J_m3"] == stated["W0_J_m3"], f"W0 = {levels['W0_J_m3']:g} J/m^3 (stated {stated['W0_J_m3']:g})"),
            ("grains", levels["grains_per_15mm"] == stated["grains_per_15mm"],
             f"{levels['grains_per_15mm']} grains per 15 mm (stated {stated['grains_per_15mm']:g})"),
@@ -35,11 +35,50 @@ def consistency(levels, heights, stated):
     if heights:
         h = statistics.median(heights)
         ok = abs(h - stated["height_m"]) <= HEIGHT_TOLERANCE * stated["height_m"]
-        out.append(("height", ok, f"dense bed {h * 1e3:.1f} mm (median of {len(heights)}, {min(heights) * 1e3:.1f}-{max(heights) * 1e3:.1f}; "
+        out.append(("height", ok, f"prepared bed {h * 1e3:.1f} mm (median of {len(heights)}, {min(heights) * 1e3:.1f}-{max(heights) * 1e3:.1f}; "
                                   f"stated about {stated['height_m'] * 1e3:g} mm, accepted within {HEIGHT_TOLERANCE:.0%})"))
     else:
-        out.append(("height", False, "no dense preparation measured: the height is unknown"))
+        out.append(("height", False, "no prepared sample measured: the height is unknown"))
     return out
+
+
+# the paper's claims in a few words (reference_data/paper_claims.csv has the quotes and bands)
+LABELS = {
+    "cv_cs_peak_ratio_nodamage": "CV/CS peak force ratio without damage: nearly an order of magnitude",
+    "cv_cs_peak_ratio_damage": "CV/CS peak force ratio with damage: 3 to 4",
+    "lab_cv_cs_ratio": "with damage, CV/CS within the laboratory range 2-5",
+    "breakage_monotone": "breakage never decreases",
+    "breakage_concave": "breakage grows at a decreasing rate",
+    "angular_breaks_more": "the angular C5A breaks more than C3 and C4 at equal work",
+    "unique_relation_scatter": "one B(W) relation for loose and dense, CS and CV",
+    "damage_shear_drop": "damage lowers the steady shear force a little",
+    "damage_localises": "damage makes a thinner shear zone",
+    "loose_cv_damage_unloads": "loose CV with damage unloads to zero force",
+    "W0_match": "W0 = 1e7 J/m^3 matches the laboratory B(W)",
+}
+
+
+def label(claim):
+    base, _, state = claim.partition("[")
+    return LABELS.get(base, base) + (f" ({state.rstrip(']')} samples)" if state else "")
+
+
+def claims_table(rows, order, chosen):
+    """The README's table (markdown): per claim, its verdict in the chosen configuration and where it
+    is reproduced."""
+    by = {(r["claim"], r["configuration"]): r for r in rows}
+    head = chosen or order[0]
+    lines = [f"| the paper's claim | `{head}` (seed mean [range]) | reproduced under |", "| --- | --- | --- |"]
+    for claim in dict.fromkeys(r["claim"] for r in rows):
+        r = by.get((claim, head))
+        if r is None:
+            cell = "-"
+        else:
+            nums = "" if r["mean"] is None else f" {r['mean']:.3g} [{r['low']:.3g}, {r['high']:.3g}]"
+            cell = r["verdict"] + nums
+        where = [c for c in order if by.get((claim, c), {}).get("verdict") == "reproduced"]
+        lines.append(f"| {label(claim)} (`{claim}`) | {cell} | {', '.join(where) or 'none'} |")
+    return "\n".join(lines) + "\n"
 
 
 def tally(rows, configuration):
