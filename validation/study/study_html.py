@@ -152,7 +152,7 @@ def markdown_html(text):
     return "\n".join(out)
 
 
-def write_html(path, rows, order, claims, configurations, figures, config, missing, runs_dir, choice=""):
+def write_html(path, rows, order, claims, configurations, figures, config, missing, runs_dir, choice="", campaign=""):
     levels = configurations.get(config, {})
     parts = [f"""<!DOCTYPE html><html><head><meta charset="utf-8"><title>dem2d reproduction study</title>
 <style>body{{font-family:sans-serif;max-width:1400px;margin:1em auto}} table{{border-collapse:collapse;margin:1em 0}}
@@ -164,7 +164,7 @@ number of seeds that tested it. <b>reproduced</b>: every seed inside the band (r
 <b>differs</b>: a seed outside it; <b>not tested</b>: a seed's runs cannot test it (a damage run that broke nothing or equals its
 no-damage twin, a case the configuration does not run). Metric definitions: validation/shear/paper_comparisons.py.
 The same numbers: scorecard.csv; per seed: per_seed.csv.</p>""",
-             "<h2>Scorecard</h2>", matrix_html(rows, order, claims)]
+             f"<p>{html.escape(campaign)}</p>" if campaign else "", "<h2>Scorecard</h2>", matrix_html(rows, order, claims)]
     if choice:
         parts.append("<h2>The choice of the paper profile, and what holds under which reading</h2>")
         parts.append(choice)

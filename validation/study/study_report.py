@@ -19,6 +19,7 @@ reference_data/paper_claims.csv on each group (validation/shear/paper_comparison
                          (validation/study/study_choice.py)
   REPORT/runs.csv        per configuration and role: B, the sliding work per area, peak and steady
                          shear, the floor normal force at the end over its peak, seed mean/low/high
+  REPORT/provenance.csv  every case's provenance (commit, binary and scene hashes, CPU s, status)
   REPORT/claims_table.md the README's table of the claims: the chosen configuration's verdicts and
                          where each claim is reproduced (tests/study/test_readme_table.py)
   REPORT/index.html      the scorecard as a coloured matrix (claims x configurations), the analogues
@@ -151,6 +152,33 @@ def bed_heights(preparations):
     return {c: [float(read_meta(f / "state_final.csv")["wall top y_m"]) for f in folders] for c, folders in preparations.items()}
 
 
+PROVENANCE = ["case", "status", "exit_code", "attempt", "git_commit", "git_dirty", "binary_sha256", "scene_sha256",
+              "cpu_s_all_segments", "wall_s", "finished", "host"]
+
+
+def write_provenance(scenes, runs_dir, path):
+    """REPORT/provenance.csv: every case of the campaign (preparations and shear runs) as its
+    provenance.json records it (workflow/run_case.py), or `missing`; returns (CPU s, cases run, cases)."""
+    import json
+    total, ran, cases = 0.0, 0, sorted(p.stem for p in Path(scenes).glob("*.toml"))
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(PROVENANCE)
+        for case in cases:
+            p = Path(runs_dir) / case / "provenance.json"
+            if not p.exists():
+                w.writerow([case, "missing"] + [""] * (len(PROVENANCE) - 2))
+                continue
+            d = json.loads(p.read_text())
+            solver = d.get("solver", {})
+            cpu = d.get("cpu_s_all_segments") or 0.0
+            total += cpu
+            ran += d.get("status") == "completed"
+            w.writerow([case, d.get("status"), d.get("exit_code"), d.get("attempt"), solver.get("git_commit"), solver.get("git_dirty"),
+                        solver.get("binary_sha256"), d.get("scene_sha256"), fmt(cpu), fmt(d.get("wall_s")), d.get("finished"), d.get("host")])
+    return total, ran, len(cases)
+
+
 def write_choice_csv(path, table, chosen):
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
@@ -188,16 +216,19 @@ def main():
     classes = study_choice.classify(rows, order)
     write_choice_csv(report / "choice.csv", table, chosen)
     (report / "claims_table.md").write_text(study_choice.claims_table(rows, order, chosen))
+    cpu, ran, cases = write_provenance(scenes, runs_dir, report / "provenance.csv")
     table_of_runs = runs_table(groups, order)
     write_runs_csv(report / "runs.csv", table_of_runs)
     config = args.configuration if args.configuration in configurations else chosen or order[0]
     figures = study_figures.paper_figures(groups, config, report)
     study_html.write_html(report / "index.html", rows, order, claims, configurations, figures, config, missing, runs_dir,
-               study_html.choice_html(table, chosen, classes, configurations) + study_html.runs_html(table_of_runs, RUN_MEASURES))
+               study_html.choice_html(table, chosen, classes, configurations) + study_html.runs_html(table_of_runs, RUN_MEASURES),
+               f"The campaign: {ran} of {cases} cases completed, {cpu / 3600:.2f} CPU-hours of dem2d processes "
+               f"(every case's provenance, with the solver's commit and binary hash: provenance.csv).")
     counts = {v: sum(r["verdict"] == v for r in rows) for v in pc.VERDICTS}
     print(f"study_report: {len(rows)} scorecard rows ({', '.join(f'{n} {v}' for v, n in counts.items())}) over "
           f"{len(order)} configurations, {len(groups)} configuration-seeds; {len(missing)} shear cases without outputs; "
-          f"chosen configuration {chosen}; {report}/index.html")
+          f"chosen configuration {chosen}; {ran} of {cases} cases completed, {cpu / 3600:.2f} CPU-hours (provenance.csv); {report}/index.html")
     return 0
 
 
