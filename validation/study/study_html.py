@@ -21,24 +21,29 @@ def fmt(v):
     return f"{v + 0.0:.6g}"
 
 
+def short(v):
+    """Three significant digits: the matrix's cells (the CSV keeps six)."""
+    return fmt(float(f"{v:.3g}")) if isinstance(v, float) and math.isfinite(v) else fmt(v)
+
+
 def cell(r):
     if r is None:
         return "<td></td>"
-    nums = "" if r["mean"] is None else f"<br><small>{fmt(r['mean'])} [{fmt(r['low'])}, {fmt(r['high'])}] ({r['seeds']} seeds)</small>"
+    nums = "" if r["mean"] is None else f"<br><small>{short(r['mean'])} [{short(r['low'])}, {short(r['high'])}] ({r['seeds']})</small>"
     return f'<td style="background:{COLOURS[r["verdict"]]}">{html.escape(r["verdict"])}{nums}</td>'
 
 
 def matrix_html(rows, order, claims):
     by = {(r["claim"], r["configuration"]): r for r in rows}
     ids = list(dict.fromkeys(r["claim"] for r in rows))
-    out = ["<table><tr><th>claim</th><th>band</th>" + "".join(f"<th>{html.escape(c)}</th>" for c in order) + "</tr>"]
+    out = ['<div style="overflow-x:auto"><table><tr><th>claim</th><th>band</th>' + "".join(f"<th>{html.escape(c)}</th>" for c in order) + "</tr>"]
     for mid in ids:
         any_row = next(r for r in rows if r["claim"] == mid)
         claim = claims[mid.split("[")[0]]
         title = html.escape(claim["metric"])
         out.append(f'<tr><th title="{title}">{html.escape(mid)}</th><td>[{fmt(any_row["band_low"])}, {fmt(any_row["band_high"])}]</td>'
                    + "".join(cell(by.get((mid, c))) for c in order) + "</tr>")
-    out.append("</table>")
+    out.append("</table></div>")
     return "\n".join(out)
 
 
@@ -156,7 +161,7 @@ def write_html(path, rows, order, claims, configurations, figures, config, missi
     levels = configurations.get(config, {})
     parts = [f"""<!DOCTYPE html><html><head><meta charset="utf-8"><title>dem2d reproduction study</title>
 <style>body{{font-family:sans-serif;max-width:1400px;margin:1em auto}} table{{border-collapse:collapse;margin:1em 0}}
-td,th{{border:1px solid #bbb;padding:3px 6px;font-size:90%;text-align:left;vertical-align:top}} img{{max-width:100%}}</style></head><body>
+td,th{{border:1px solid #bbb;padding:2px 4px;font-size:82%;text-align:left;vertical-align:top}} img{{max-width:100%}}</style></head><body>
 <h1>Reproduction study of Jensen et al. (2001): the scorecard</h1>
 <p>Generated {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())} from {html.escape(str(runs_dir))} by validation/study/study_report.py.
 Each cell: the verdict over the configuration's sample seeds, the seed mean of the claim's metric [lowest, highest seed] and the
