@@ -119,6 +119,7 @@ RUN_MEASURES = [  # (column, what, function of a run)
     ("W_A_J_m2", "sliding work per unit area at the end, J/m^2 (Eq. 2)", lambda r: pc.curve(r)[0][-1]),
     ("peak_shear_N", "peak shear force, N", lambda r: r.peak_shear_force()),
     ("steady_shear_N", "mean shear force over the last two thirds, N", lambda r: r.steady_mean(r.shear_force())),
+    ("peak_floor_normal_N", "peak normal force on the floor, N", lambda r: max(r.floor_normal_force())),
     ("floor_normal_end_over_peak", "floor normal force at the end over its peak (0: the top lost contact)",
      lambda r: (lambda fn: fn[-1] / max(fn) if max(fn) > 0 else 0.0)(r.floor_normal_force())),
 ]
