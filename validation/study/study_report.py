@@ -31,6 +31,7 @@ Exit 0 when written, 1 when the runs are missing. Standard library + gnuplot.
 
 import argparse
 import csv
+import json
 import math
 import statistics
 import sys
@@ -160,7 +161,6 @@ PROVENANCE = ["case", "status", "exit_code", "attempt", "git_commit", "git_dirty
 def write_provenance(scenes, runs_dir, path):
     """REPORT/provenance.csv: every case of the campaign (preparations and shear runs) as its
     provenance.json records it (workflow/run_case.py), or `missing`; returns (CPU s, cases run, cases)."""
-    import json
     total, ran, cases = 0.0, 0, sorted(p.stem for p in Path(scenes).glob("*.toml"))
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
