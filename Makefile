@@ -29,13 +29,14 @@ build: deps
 	@cmake --build $(BUILD) -j $(JOBS)
 
 # the analytic and cluster cases (dem2d-validate), then the quick shear campaign through the workflow
-# and its checks (validation/shear/shear_report.py); exits non-zero when any check's verdict is "fail"
+# and its checks (validation/shear/shear_report.py, run once: the campaign skips its own copy of the
+# report, CAMPAIGN_REPORT=no); exits non-zero when any check's verdict is "fail"
 # (scripts/report_verdict.py reads the assembled results.json)
 report: build
 	@mkdir -p reports/latest
 	@$(BUILD)/bin/dem2d-validate --out reports/latest $(foreach c,$(CASES),--case $(c)); status=$$?; \
 	  if [ -z "$(CASES)" ] || echo "$(CASES)" | grep -q shear; then \
-	    for c in quick w0-sweep; do SCENES=$(SCENES) bash workflow/run_campaign.sh $$c --cores $(JOBS) > reports/latest/campaign_$$c.log 2>&1 \
+	    for c in quick w0-sweep; do SCENES=$(SCENES) CAMPAIGN_REPORT=no bash workflow/run_campaign.sh $$c --cores $(JOBS) > reports/latest/campaign_$$c.log 2>&1 \
 	      || { echo "make report: the $$c campaign failed (reports/latest/campaign_$$c.log)"; status=1; }; done; \
 	    python3 validation/shear/shear_report.py --runs runs/quick --profile quick --report reports/latest --dem2d $(BUILD)/bin/dem2d \
 	      --w0-runs runs/w0-sweep || status=1; \

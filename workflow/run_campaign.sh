@@ -3,7 +3,8 @@
 #   workflow/run_campaign.sh CAMPAIGN [snakemake options: --cores N, or --profile workflow/profiles/slurm]
 # Environment: ROOT (default: the repository; the runs go to ROOT/runs, where the scenes' [discs_file]
 # paths point), SCENES (default validation/shear/scenes, relative to ROOT), DEM2D (default: the
-# repository's build/bin/dem2d), SNAKEMAKE (default snakemake).
+# repository's build/bin/dem2d), SNAKEMAKE (default snakemake), CAMPAIGN_REPORT (default yes; "no"
+# skips the campaign's own shear report, for a caller that writes it: make report).
 # Exit 0 when every case completed; 1 when one did not (blow-up, failed, not run) -- the summary
 # RUNS/CAMPAIGN/campaign_summary.{json,md} is written either way; else Snakemake's own failure.
 set -uo pipefail
@@ -30,7 +31,7 @@ flock -n 9 || { echo "run_campaign: campaign $campaign is already running in $ru
 
 sm=("${SNAKEMAKE:-snakemake}" -s "$wf/Snakefile" -d "$runs_abs/$campaign"
     --config "campaign=$campaign" "root=$root" "scenes=$scenes"
-    ${DEM2D:+"dem2d=$DEM2D"})
+    "campaign_report=${CAMPAIGN_REPORT:-yes}" ${DEM2D:+"dem2d=$DEM2D"})
 # A campaign killed earlier leaves Snakemake's lock behind.
 "${sm[@]}" --unlock > /dev/null 2>&1
 
