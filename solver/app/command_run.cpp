@@ -33,7 +33,7 @@ int command_check(const std::vector<std::string>& args) {
   if (args.size() != 1) throw UsageError("check needs exactly one SCENE.toml");
   const Scene s = load_scene(args[0]);
   std::printf("%s: ok: %zu discs, %zu walls, dt = %.6g s = %.4g x dt_crit (%.6g s), %ld steps\n", args[0].c_str(),
-              s.discs.size(), s.walls.size(), s.dt, s.dt / s.dt_crit, s.dt_crit, s.steps);
+              s.discs.size(), s.walls.size(), s.settings.dt, s.settings.dt / s.dt_crit, s.dt_crit, s.steps);
   return 0;
 }
 

@@ -82,7 +82,7 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
     const std::string head = timeseries_preamble(s) + header_line(columns);
     head_bytes = head.size();
     series.create(series_path, head + observe_row());
-    report.blow_up_reason = blow_up_reason(sim.ledger, sim.walls, s.max_energy_growth);  // the initial state
+    report.blow_up_reason = blow_up_reason(sim.ledger, sim.walls, s.settings.max_energy_growth);  // the initial state
   }
   folder.start();
   auto save_checkpoint = [&](long step) {
@@ -111,23 +111,23 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
     const bool row_due = k % s.output_interval == 0 || k == s.steps;
     if (row_due) {
       series.append(observe_row());
-      report.blow_up_reason = blow_up_reason(sim.ledger, sim.walls, s.max_energy_growth);
+      report.blow_up_reason = blow_up_reason(sim.ledger, sim.walls, s.settings.max_energy_growth);
       if (!report.blow_up_reason.empty()) break;
       *last_good = sim;
       last_good_bytes = series.bytes();
-      if (s.rest.enabled && sim.time() >= s.rest.min_time - 0.5 * s.dt && rest_now.at_rest(s.rest)) {
+      if (s.rest.enabled && sim.time() >= s.rest.min_time - 0.5 * s.settings.dt && rest_now.at_rest(s.rest)) {
         report.at_rest = true;
         break;
       }
     }
-    while (next_state < state_times.size() && sim.time() >= state_times[next_state] - 0.5 * s.dt) {
+    while (next_state < state_times.size() && sim.time() >= state_times[next_state] - 0.5 * s.settings.dt) {
       sim.observe();
       write_state(folder, WriteMode::now, s, layer_ref, sim, state_suffix(state_times[next_state]));
       ++next_state;
     }
     if (s.vtk_interval > 0 && k % s.vtk_interval == 0) {  // discs, force chains and walls (snapshot/vtk_collection.hpp)
       sim.observe();
-      for (const auto& [name, text] : vtk_frame(sim, k, s.dt)) folder.write(name, text);
+      for (const auto& [name, text] : vtk_frame(sim, k, s.settings.dt)) folder.write(name, text);
     }
     const bool stop_now = signals.pending() != 0 && (row_due || k % kSignalCheckSteps == 0);
     if (k < s.steps && ((row_due && k % s.checkpoint_interval == 0) || stop_now)) {
@@ -166,7 +166,7 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
     write_state(folder, WriteMode::staged, s, layer_ref, sim, "final");
   }
   folder.note_written("timeseries.csv");
-  if (s.vtk_interval > 0) folder.stage("run.pvd", vtk_collection(folder.written(), s.dt));  // ParaView's time series
+  if (s.vtk_interval > 0) folder.stage("run.pvd", vtk_collection(folder.written(), s.settings.dt));  // ParaView's time series
   const Simulation* fin = blew_up ? last_good.get() : &sim;
   if (sim.damage.enabled() && fin) folder.stage("breakage_events.csv", break_events_csv(*fin));
   for (std::size_t k = next_state; k < state_times.size(); ++k) report.states_not_reached.push_back(state_times[k]);

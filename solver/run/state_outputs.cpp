@@ -18,7 +18,7 @@ std::map<std::string, std::string> state_meta(const Simulation& sim, const Scene
   m["scene"] = comment_text(s.file);
   m["step"] = std::to_string(sim.step_count());
   m["time_s"] = Json::number(sim.time());
-  m["periodic_width_m"] = Json::number(s.periodic_width);
+  m["periodic_width_m"] = Json::number(s.settings.periodic_width);
   for (const Wall& w : sim.walls) {
     m["wall " + w.name + " x_m"] = Json::number(w.ox);
     m["wall " + w.name + " y_m"] = Json::number(w.oy);

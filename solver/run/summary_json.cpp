@@ -16,7 +16,7 @@ std::string summary_json(const Scene& s, const RunReport& r) {
   }
   j.field("discs", s.discs.size()).field("steps_requested", s.steps);
   if (r.last) j.field("steps_done", static_cast<long long>(r.last->step_count()));
-  j.field("dt_s", s.dt).field("dt_crit_s", s.dt_crit).field("dt_over_dt_crit", s.dt / s.dt_crit);
+  j.field("dt_s", s.settings.dt).field("dt_crit_s", s.dt_crit).field("dt_over_dt_crit", s.settings.dt / s.dt_crit);
   if (r.last) j.field("time_s", r.last->time()).field("neighbour_rebuilds", static_cast<long long>(r.last->rebuilds()));
   if (s.rest.enabled) {
     j.begin_object("stop_at_rest").field("reached", r.at_rest);

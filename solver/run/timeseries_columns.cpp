@@ -93,7 +93,7 @@ std::string timeseries_preamble(const Scene& s) {
   return "# dem2d time series: " + comment_text(s.file) + "\n# units: time s, energies J, forces N, displacements m" +
          "; kinetic_J = sum m v(n-1/2).v(n+1/2)/2 + I omega(n-1/2) omega(n+1/2)/2 (leapfrog, the audit's)" +
          ", kinetic_whole_step_J = sum m v(n)^2/2 + I omega(n)^2/2 (the state files' velocities)" +
-         (s.energy_audit ? "; energy_residual_rel = (kinetic + elastic + dissipated - initial - external) / (|initial| + |external|)\n"
+         (s.settings.energy_audit ? "; energy_residual_rel = (kinetic + elastic + dissipated - initial - external) / (|initial| + |external|)\n"
                          : "; no energy audit ([output] energy_audit = false)\n");
 }
 

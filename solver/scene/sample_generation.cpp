@@ -90,13 +90,13 @@ void generate_sample(Scene& s, const SampleSpec& spec) {
   std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
   gsl_rng_set(rng.get(), spec.seed);
   const auto list = grain_list(spec, rng.get());
-  const bool periodic = s.periodic_width > 0 && spec.x0 <= 0 && spec.x1 >= s.periodic_width;
+  const bool periodic = s.settings.periodic_width > 0 && spec.x0 <= 0 && spec.x1 >= s.settings.periodic_width;
   double dmax = 0.3e-3 * spec.size_scale;
   for (const DiscSpec& d : s.discs) dmax = std::max(dmax, 2 * d.radius);
   // the cell must be at least the largest disc-pair reach; periodic cells must tile the width
   double cell = dmax;
-  if (periodic) cell = s.periodic_width / std::max(1.0, std::floor(s.periodic_width / dmax));
-  DiscHash placed(cell, periodic ? s.periodic_width : 0.0);
+  if (periodic) cell = s.settings.periodic_width / std::max(1.0, std::floor(s.settings.periodic_width / dmax));
+  DiscHash placed(cell, periodic ? s.settings.periodic_width : 0.0);
   for (const DiscSpec& d : s.discs) placed.insert(d.x, d.y, d.radius);
   const clusters::ClusterType& single = clusters::single_disc_type();
   for (std::size_t g = 0; g < list.size(); ++g) {
@@ -113,7 +113,7 @@ void generate_sample(Scene& s, const SampleSpec& spec) {
       for (const auto& p : centres) {
         const bool inside_y = p.y() - r >= spec.y0 && p.y() + r <= spec.y1;
         const bool inside_x = periodic || (p.x() - r >= spec.x0 && p.x() + r <= spec.x1);
-        if (!inside_y || !inside_x || placed.overlaps(periodic ? std::fmod(std::fmod(p.x(), s.periodic_width) + s.periodic_width, s.periodic_width) : p.x(), p.y(), r)) {
+        if (!inside_y || !inside_x || placed.overlaps(periodic ? std::fmod(std::fmod(p.x(), s.settings.periodic_width) + s.settings.periodic_width, s.settings.periodic_width) : p.x(), p.y(), r)) {
           ok = false;
           break;
         }
@@ -122,7 +122,7 @@ void generate_sample(Scene& s, const SampleSpec& spec) {
       if (is_single) {
         DiscSpec d;
         d.radius = r;
-        d.x = periodic ? std::fmod(std::fmod(c.x(), s.periodic_width) + s.periodic_width, s.periodic_width) : c.x();
+        d.x = periodic ? std::fmod(std::fmod(c.x(), s.settings.periodic_width) + s.settings.periodic_width, s.settings.periodic_width) : c.x();
         d.y = c.y();
         d.theta = angle;
         s.discs.push_back(d);
@@ -130,7 +130,7 @@ void generate_sample(Scene& s, const SampleSpec& spec) {
         add_cluster(s, type, spec.size_scale, c, angle, 0, 0, 0);
       }
       for (const auto& p : centres)
-        placed.insert(periodic ? std::fmod(std::fmod(p.x(), s.periodic_width) + s.periodic_width, s.periodic_width) : p.x(), p.y(), r);
+        placed.insert(periodic ? std::fmod(std::fmod(p.x(), s.settings.periodic_width) + s.settings.periodic_width, s.settings.periodic_width) : p.x(), p.y(), r);
       done = true;
     }
     if (!done)

@@ -12,6 +12,7 @@
 #include "damage/damage_settings.hpp"
 #include "io/contacts_csv.hpp"
 #include "scene/rest_thresholds.hpp"
+#include "scene/simulation_settings.hpp"
 
 namespace dem2d {
 
@@ -25,12 +26,11 @@ struct Scene {
   double dt_given = 0;         // s; 0 when dt_fraction is given
   bool allow_unstable_dt = false;
   double duration = 0;         // s
-  // [domain]
-  double periodic_width = 0;   // m; 0: not periodic
-  double gx = 0, gy = 0;       // m/s^2
+  // [domain], [material] thickness and disc law, [output] energy_audit, [checks], [neighbours], and
+  // the derived step dt: what the simulation is built with (scene/simulation_settings.hpp)
+  SimulationSettings settings;
   // [material]
-  double density = 0, thickness = 0;
-  ContactLaw disc_law;
+  double density = 0;
   // bodies
   std::vector<DiscSpec> discs;
   std::vector<Wall> walls;
@@ -61,18 +61,12 @@ struct Scene {
   std::vector<double> state_times;  // s
   long vtk_interval = 0;       // steps; 0: no VTK
   int layers = 0;              // layer profiles (observe/layer_profile.hpp); 0: none
-  bool energy_audit = true;    // dissipation totals and the energy residual (sim/energy_ledger.hpp)
   long checkpoint_interval = 0;  // steps between checkpoints (a multiple of output_interval); 0: default
   bool contacts_output = true;  // a contacts file beside every written disc state
   // [stop]
   RestCriterion rest;
-  // [checks], [neighbours]
-  double max_overlap_fraction = 0.5, max_energy_growth = 100.0;
-  long energy_check_interval = 1000;
-  double skin = 0;
-  bool sort_discs = true;
   // derived
-  double dt_crit = 0, dt = 0;
+  double dt_crit = 0;
   long steps = 0;
 };
 

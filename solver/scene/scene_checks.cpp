@@ -73,7 +73,7 @@ Where disc_where(const Scene& s, std::size_t i) {
 }  // namespace
 
 void check_scene_geometry(const Scene& s) {
-  const double W = s.periodic_width;
+  const double W = s.settings.periodic_width;
   for (std::size_t i = 0; i < s.discs.size(); ++i) {
     const DiscSpec& d = s.discs[i];
     if (W > 0 && (d.x < 0 || d.x >= W))
@@ -86,7 +86,7 @@ void check_scene_geometry(const Scene& s) {
   // Initial overlaps, through the same neighbour search the solver uses.
   Discs discs;
   for (const DiscSpec& d : s.discs) {
-    const std::size_t i = discs.add(d.x, d.y, d.radius, s.density, s.thickness);
+    const std::size_t i = discs.add(d.x, d.y, d.radius, s.density, s.settings.thickness);
     discs.cluster[i] = d.cluster;
   }
   BondedPairs bonded;  // a bond's discs touch by construction; every other pair must not overlap too much
@@ -111,10 +111,10 @@ void check_scene_geometry(const Scene& s) {
       if (dist < 1e-12 * (discs.radius[i] + discs.radius[j]))
         refuse_disc(s, i, "disc " + std::to_string(i), "discs " + std::to_string(i) + " and " + std::to_string(j) + " have coincident centres");
       const double overlap = discs.radius[i] + discs.radius[j] - dist;
-      if (overlap > s.max_overlap_fraction * std::min(discs.radius[i], discs.radius[j]))
+      if (overlap > s.settings.max_overlap_fraction * std::min(discs.radius[i], discs.radius[j]))
         refuse_disc(s, i, "disc " + std::to_string(i),
                          "discs " + std::to_string(i) + " and " + std::to_string(j) + " overlap by " + num(overlap) +
-                             " m, more than checks.max_overlap_fraction = " + num(s.max_overlap_fraction) + " of the smaller radius");
+                             " m, more than checks.max_overlap_fraction = " + num(s.settings.max_overlap_fraction) + " of the smaller radius");
     }
   }
   for (const Wall& w : s.walls) {
@@ -127,7 +127,7 @@ void check_scene_geometry(const Scene& s) {
       double worst = 0;
       for (int q = 0; q < n; ++q) worst = std::max(worst, d.radius - t[q].dist);
       const bool behind_saw = !flat && (d.y - w.oy) * w.ny < 0;
-      if ((flat && side <= 0) || behind_saw || worst > s.max_overlap_fraction * d.radius)
+      if ((flat && side <= 0) || behind_saw || worst > s.settings.max_overlap_fraction * d.radius)
         refuse_disc(s, i, "wall " + w.name,
                          "disc " + std::to_string(i) + " starts inside or behind the wall (overlap " + num(worst) + " m)");
     }
@@ -137,9 +137,9 @@ void check_scene_geometry(const Scene& s) {
 double scene_critical_step(const Scene& s) {
   double rmin = 1e300;
   for (const auto& d : s.discs) rmin = std::min(rmin, d.radius);
-  const double m_min = s.density * M_PI * rmin * rmin * s.thickness;
+  const double m_min = s.density * M_PI * rmin * rmin * s.settings.thickness;
   double dt = std::numeric_limits<double>::infinity();
-  const ContactLaw& l = s.disc_law;
+  const ContactLaw& l = s.settings.disc_law;
   if (s.discs.size() >= 2) dt = std::min(dt, contact_critical_step(l.kn, l.kt, l.zeta_n, l.zeta_t, 1 / m_min, 1 / m_min));
   if (!s.bonds.empty()) {
     const ContactLaw& b = s.bond_law;
@@ -163,15 +163,15 @@ void derive_time_step(Scene& s, long time_line) {
     s.dt_crit = s.duration;
   }
   if (s.dt_fraction > 0) {
-    s.dt = s.dt_fraction * s.dt_crit;
+    s.settings.dt = s.dt_fraction * s.dt_crit;
   } else {
-    s.dt = s.dt_given;
-    if (s.dt > s.dt_crit && !s.allow_unstable_dt)
+    s.settings.dt = s.dt_given;
+    if (s.settings.dt > s.dt_crit && !s.allow_unstable_dt)
       throw InputError(s.file, line_of("dt_s"), "time.dt_s",
-                       "dt_s = " + num(s.dt) + " s is above the critical step " + num(s.dt_crit) +
+                       "dt_s = " + num(s.settings.dt) + " s is above the critical step " + num(s.dt_crit) +
                            " s of the stiffest, lightest contact (set time.allow_unstable_dt = true only for stability studies)");
   }
-  const double steps = std::ceil(s.duration / s.dt - 1e-9);
+  const double steps = std::ceil(s.duration / s.settings.dt - 1e-9);
   if (steps > 1e12) throw InputError(s.file, line_of("duration_s"), "time.duration_s", "needs " + num(steps) + " steps: more than 1e12");
   s.steps = static_cast<long>(std::max(1.0, steps));
   if (s.output_interval == 0) s.output_interval = std::max(1L, s.steps / 1000);

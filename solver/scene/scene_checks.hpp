@@ -8,7 +8,7 @@ namespace dem2d {
 // Throws InputError (file, key, disc ids) when the initial geometry is not acceptable.
 void check_scene_geometry(const Scene& s);
 
-// Sets s.dt_crit, s.dt, s.steps and defaults that depend on them; refuses dt_s above dt_crit unless
+// Sets s.dt_crit, s.settings.dt, s.steps and defaults that depend on them; refuses dt_s above dt_crit unless
 // time.allow_unstable_dt = true.
 void derive_time_step(Scene& s, long time_line);
 

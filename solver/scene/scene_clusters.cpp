@@ -17,9 +17,9 @@ void add_cluster(Scene& s, const clusters::ClusterType& type, double size_scale,
     d.radius = r;
     d.x = centres[k].x();
     d.y = centres[k].y();
-    if (s.periodic_width > 0) {  // a cluster may straddle the seam
-      const double image = std::floor(d.x / s.periodic_width);
-      d.x -= image * s.periodic_width;
+    if (s.settings.periodic_width > 0) {  // a cluster may straddle the seam
+      const double image = std::floor(d.x / s.settings.periodic_width);
+      d.x -= image * s.settings.periodic_width;
       d.x_image = static_cast<int>(image);
     }
     // rigid-body velocity: v + omega x (p - c)

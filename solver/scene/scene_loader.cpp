@@ -66,21 +66,21 @@ void read_time(TomlTable& t, Scene& s) {
 }
 
 void read_domain(TomlTable& t, Scene& s) {
-  s.periodic_width = t.number("periodic_width_m", 0.0, Range::positive());
-  const auto g = t.pair("gravity_m_s2", {0, 0});
-  s.gx = g[0];
-  s.gy = g[1];
+  s.settings.periodic_width = t.number("periodic_width_m", s.settings.periodic_width, Range::positive());
+  const auto g = t.pair("gravity_m_s2", {s.settings.gx, s.settings.gy});
+  s.settings.gx = g[0];
+  s.settings.gy = g[1];
   t.finish();
 }
 
 void read_material(TomlTable& t, Scene& s) {
   s.density = t.number("density_kg_m3", Range::positive());
-  s.thickness = t.number("thickness_m", Range::positive());
-  s.disc_law.kn = t.number("kn_N_m", Range::positive());
-  s.disc_law.kt = t.number("kt_N_m", Range::positive());
-  s.disc_law.mu = t.number("friction", Range::non_negative());
-  s.disc_law.zeta_n = t.number("damping_ratio", Range::closed(0, 1));
-  s.disc_law.zeta_t = t.number("tangential_damping_ratio", s.disc_law.zeta_n, Range::closed(0, 1));
+  s.settings.thickness = t.number("thickness_m", Range::positive());
+  s.settings.disc_law.kn = t.number("kn_N_m", Range::positive());
+  s.settings.disc_law.kt = t.number("kt_N_m", Range::positive());
+  s.settings.disc_law.mu = t.number("friction", Range::non_negative());
+  s.settings.disc_law.zeta_n = t.number("damping_ratio", Range::closed(0, 1));
+  s.settings.disc_law.zeta_t = t.number("tangential_damping_ratio", s.settings.disc_law.zeta_n, Range::closed(0, 1));
   t.finish();
 }
 
@@ -134,7 +134,7 @@ Wall read_wall(TomlTable& t, const Scene& s, const DiscStateFile& state) {
     w.ny = nrm[1] / len;
   } else {
     w.shape = WallShape::sawtooth;
-    if (!(s.periodic_width > 0))
+    if (!(s.settings.periodic_width > 0))
       t.refuse("shape", "a sawtooth wall needs a periodic domain (set domain.periodic_width_m)");
     w.oy = t.number("base_y_m", Range::any());
     w.ox = t.number("valley_x_m", 0.0, Range::any());
@@ -144,21 +144,21 @@ Wall read_wall(TomlTable& t, const Scene& s, const DiscStateFile& state) {
     w.period = t.number("tooth_period_m", Range::positive());
     const double angle = t.number("face_angle_deg", Range{0, 90, true, true});
     w.height = 0.5 * w.period * std::tan(angle * M_PI / 180.0);
-    const double teeth = s.periodic_width / w.period;
+    const double teeth = s.settings.periodic_width / w.period;
     const double whole = std::round(teeth);
     if (whole < 1 || std::fabs(teeth - whole) > 1e-9 * teeth) {
       std::ostringstream m;
       m.precision(6);
-      m << "the periodic width " << s.periodic_width << " m holds " << teeth
+      m << "the periodic width " << s.settings.periodic_width << " m holds " << teeth
         << " teeth of this period: not a whole number, so the wall would not be periodic. Choose tooth_period_m = "
-        << s.periodic_width / std::max(1.0, std::floor(teeth)) << " (" << std::max(1.0, std::floor(teeth)) << " teeth) or "
-        << s.periodic_width / std::ceil(teeth) << " (" << std::ceil(teeth) << " teeth)";
+        << s.settings.periodic_width / std::max(1.0, std::floor(teeth)) << " (" << std::max(1.0, std::floor(teeth)) << " teeth) or "
+        << s.settings.periodic_width / std::ceil(teeth) << " (" << std::ceil(teeth) << " teeth)";
       t.refuse("tooth_period_m", m.str());
     }
     if (whole > 1e6)  // tooth features are numbered per tooth; far beyond any meaningful roughness
       t.refuse("tooth_period_m", "gives " + Json::number(whole) + " teeth across the periodic width; at most 1e6 are supported");
     w.teeth = static_cast<int>(whole);
-    w.period = s.periodic_width / whole;
+    w.period = s.settings.periodic_width / whole;
     w.height = 0.5 * w.period * std::tan(angle * M_PI / 180.0);
   }
   const std::string motion = t.text("motion", "velocity", {"velocity", "load", "servo"});
@@ -183,8 +183,8 @@ Wall read_wall(TomlTable& t, const Scene& s, const DiscStateFile& state) {
     w.vx = -vt * w.ny;
     w.vy = vt * w.nx;
   }
-  w.law = read_law(t, s.disc_law);
-  w.servo_kn = std::max(w.law.kn, s.disc_law.kn);
+  w.law = read_law(t, s.settings.disc_law);
+  w.servo_kn = std::max(w.law.kn, s.settings.disc_law.kn);
   w.glue_touching = t.text("glue", "none", {"none", "touching"}) == "touching";
   if (w.glue_touching && discs_touching_wall(w, s).empty())
     t.refuse("glue", "no disc touches wall \"" + w.name + "\" (an overlap, or a gap of at most " + std::to_string(kTouchingTolerance) +
@@ -210,7 +210,7 @@ std::array<int, 2> read_bond(TomlTable& t, const Scene& s) {
                             " are bonded already (by a cluster or an earlier [[bond]], in either order): a second spring would double the bond's stiffness");
   const DiscSpec &a = s.discs[static_cast<std::size_t>(b[0])], &c = s.discs[static_cast<std::size_t>(b[1])];
   double dx = c.x - a.x;
-  if (s.periodic_width > 0) dx -= s.periodic_width * std::round(dx / s.periodic_width);
+  if (s.settings.periodic_width > 0) dx -= s.settings.periodic_width * std::round(dx / s.settings.periodic_width);
   const double gap = std::hypot(dx, c.y - a.y) - (a.radius + c.radius);
   if (std::fabs(gap) > touching_gap(a.radius + c.radius))
     t.refuse("discs", "bonded discs must touch (gap " + std::to_string(gap) + " m); bonds are made at zero overlap");
@@ -287,7 +287,7 @@ void read_output(TomlTable& t, Scene& s) {
   s.state_times = t.numbers("state_times_s", Range::non_negative());
   s.vtk_interval = t.integer("vtk_interval_steps", 0, 0, 1000000000);
   s.layers = static_cast<int>(t.integer("layers", 0, 0, 10000));
-  s.energy_audit = t.boolean("energy_audit", true);
+  s.settings.energy_audit = t.boolean("energy_audit", s.settings.energy_audit);
   s.checkpoint_interval = t.integer("checkpoint_interval_steps", 0, 1, 1000000000000L);
   s.contacts_output = t.boolean("contacts", true);
   t.finish();
@@ -302,8 +302,8 @@ void check_state_times(TomlTable& t, const Scene& s) {
   for (std::size_t k = 1; k < times.size(); ++k) {
     std::snprintf(a, sizeof a, "%.6e", times[k - 1]);
     std::snprintf(b, sizeof b, "%.6e", times[k]);
-    if (times[k] - times[k - 1] < s.dt || std::string(a) == b)
-      t.refuse("state_times_s", std::string("the times ") + a + " s and " + b + " s fall within one time step (dt = " + Json::number(s.dt) +
+    if (times[k] - times[k - 1] < s.settings.dt || std::string(a) == b)
+      t.refuse("state_times_s", std::string("the times ") + a + " s and " + b + " s fall within one time step (dt = " + Json::number(s.settings.dt) +
                                     " s) or one file name: they would write one state");
   }
 }
@@ -313,7 +313,7 @@ void check_state_times(TomlTable& t, const Scene& s) {
 void check_masses(TomlTable& top, const Scene& s) {
   double total = 0;
   for (std::size_t k = 0; k < s.discs.size(); ++k) {
-    const double r = s.discs[k].radius, m = s.density * M_PI * r * r * s.thickness, inertia = 0.5 * m * r * r;
+    const double r = s.discs[k].radius, m = s.density * M_PI * r * r * s.settings.thickness, inertia = 0.5 * m * r * r;
     total += m;
     if (!(m > 0 && inertia > 0 && std::isfinite(inertia) && std::isfinite(total)))
       top.table("material")->refuse("density_kg_m3", "gives disc " + std::to_string(k) + " (radius " + Json::number(r) +
@@ -329,7 +329,7 @@ void check_grid_extent(TomlTable& top, const Scene& s) {
     x0 = std::min(x0, d.x), x1 = std::max(x1, d.x), y0 = std::min(y0, d.y), y1 = std::max(y1, d.y);
     rmax = std::max(rmax, d.radius);
   }
-  const double cell = 2 * rmax + s.skin, width = s.periodic_width > 0 ? s.periodic_width : x1 - x0;
+  const double cell = 2 * rmax + s.settings.skin, width = s.settings.periodic_width > 0 ? s.settings.periodic_width : x1 - x0;
   const double cells = (width / cell + 1) * ((y1 - y0) / cell + 1);
   if (!(cells <= 1e9))
     top.refuse("disc", "the discs span " + Json::number(width) + " m x " + Json::number(y1 - y0) + " m: " + Json::number(cells) +
@@ -347,16 +347,16 @@ void read_stop(TomlTable& t, Scene& s) {
 }
 
 void read_checks(TomlTable& t, Scene& s) {
-  s.max_overlap_fraction = t.number("max_overlap_fraction", 0.5, Range{0, 1, true, false});
-  s.max_energy_growth = t.number("max_energy_growth", 100.0, Range{1.0, 1e300, false, false});
-  s.energy_check_interval = t.integer("energy_check_interval_steps", 1000, 0, 1000000000);
+  s.settings.max_overlap_fraction = t.number("max_overlap_fraction", s.settings.max_overlap_fraction, Range{0, 1, true, false});
+  s.settings.max_energy_growth = t.number("max_energy_growth", s.settings.max_energy_growth, Range{1.0, 1e300, false, false});
+  s.settings.energy_check_interval = static_cast<int>(t.integer("energy_check_interval_steps", s.settings.energy_check_interval, 0, 1000000000));
   t.finish();
 }
 
 void read_neighbours(TomlTable& t, Scene& s, double rmin) {
-  s.skin = t.number("skin_m", 0.0, Range::positive());
-  if (s.skin == 0 && rmin > 0) s.skin = 0.5 * rmin;
-  s.sort_discs = t.boolean("sort_discs", true);
+  s.settings.skin = t.number("skin_m", s.settings.skin, Range::positive());
+  if (s.settings.skin == 0 && rmin > 0) s.settings.skin = 0.5 * rmin;
+  s.settings.sort_discs = t.boolean("sort_discs", s.settings.sort_discs);
   t.finish();
 }
 
@@ -472,9 +472,9 @@ Scene load_scene(const std::string& path) {
                      "a contact history continues the discs file's own discs: the scene may have no other discs ([[disc]], [[cluster]], [[sample]])");
   check_masses(top, s);
   for (auto& w : top.tables("wall")) s.walls.push_back(read_wall(w, s, state));
-  s.bond_law = s.disc_law;
+  s.bond_law = s.settings.disc_law;
   if (auto bm = top.table("bond_material")) {
-    s.bond_law = read_law(*bm, s.disc_law);
+    s.bond_law = read_law(*bm, s.settings.disc_law);
     bm->finish();
   }
   for (auto& b : top.tables("bond")) s.bonds.push_back(read_bond(b, s));
@@ -488,7 +488,7 @@ Scene load_scene(const std::string& path) {
   double rmin = 1e300;
   for (const auto& d : s.discs) rmin = std::min(rmin, d.radius);
   if (auto nb = top.table("neighbours")) read_neighbours(*nb, s, rmin);
-  else s.skin = 0.5 * rmin;
+  else s.settings.skin = 0.5 * rmin;
   check_grid_extent(top, s);
   top.finish();
 

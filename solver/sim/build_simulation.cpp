@@ -10,20 +10,9 @@ namespace dem2d {
 
 Simulation build_simulation(const Scene& s) {
   Simulation sim;
-  sim.settings.dt = s.dt;
-  sim.settings.periodic_width = s.periodic_width;
-  sim.settings.gx = s.gx;
-  sim.settings.gy = s.gy;
-  sim.settings.disc_law = s.disc_law;
-  sim.settings.skin = s.skin;
-  sim.settings.sort_discs = s.sort_discs;
-  sim.settings.energy_audit = s.energy_audit;
-  sim.settings.max_overlap_fraction = s.max_overlap_fraction;
-  sim.settings.thickness = s.thickness;
-  sim.settings.max_energy_growth = s.max_energy_growth;
-  sim.settings.energy_check_interval = static_cast<int>(s.energy_check_interval);
+  sim.settings = s.settings;
   for (const DiscSpec& d : s.discs) {
-    const std::size_t i = sim.discs.add(d.x, d.y, d.radius, s.density, s.thickness);
+    const std::size_t i = sim.discs.add(d.x, d.y, d.radius, s.density, s.settings.thickness);
     sim.discs.theta[i] = d.theta;
     sim.discs.vx[i] = d.vx;
     sim.discs.vy[i] = d.vy;
@@ -59,7 +48,7 @@ Simulation build_simulation(const Scene& s) {
       const auto& b = s.bonds[k];
       const DiscSpec &a = s.discs[static_cast<std::size_t>(b[0])], &c = s.discs[static_cast<std::size_t>(b[1])];
       double dx = c.x - a.x;
-      if (s.periodic_width > 0) dx -= s.periodic_width * std::round(dx / s.periodic_width);
+      if (s.settings.periodic_width > 0) dx -= s.settings.periodic_width * std::round(dx / s.settings.periodic_width);
       // a bond from a clusters file keeps its rest length and tangential spring; a new one is made
       // at zero force (docs/design.md section 2.3)
       const bool stored = k < s.bond_rest_length.size();
@@ -81,7 +70,7 @@ Simulation build_simulation(const Scene& s) {
       for (const int d : c.discs) {
         if (!c.alive) continue;  // a dead cluster of a clusters file: its discs broke off or are in fragments
         const double r = s.discs[static_cast<std::size_t>(d)].radius;
-        sim.discs.break_work[static_cast<std::size_t>(d)] = s.damage.W0 * M_PI * r * r * s.thickness;  // Eq. 1: W0 V_i
+        sim.discs.break_work[static_cast<std::size_t>(d)] = s.damage.W0 * M_PI * r * r * s.settings.thickness;  // Eq. 1: W0 V_i
       }
   if (s.damage.enabled() && s.damage.mode == clusters::DeclusterMode::table)
     sim.table1 = std::make_shared<const clusters::DeclusteringTable>(clusters::load_table1(clusters::default_table1_path()));
@@ -92,7 +81,7 @@ Simulation build_simulation(const Scene& s) {
     for (const int i : discs_touching_wall(w, s)) {
       const DiscSpec& d = s.discs[static_cast<std::size_t>(i)];
       w.glued_ids.push_back(static_cast<std::int32_t>(i));
-      w.glued_dx.push_back(d.x + d.x_image * s.periodic_width - w.ox);
+      w.glued_dx.push_back(d.x + d.x_image * s.settings.periodic_width - w.ox);
       w.glued_dy.push_back(d.y - w.oy);
       w.glued_theta.push_back(d.theta);
     }

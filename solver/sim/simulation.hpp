@@ -24,28 +24,10 @@
 #include "contact/neighbour_list.hpp"
 #include "core/discs.hpp"
 #include "io/contacts_csv.hpp"
+#include "scene/simulation_settings.hpp"
 #include "sim/energy_ledger.hpp"
 
 namespace dem2d {
-
-struct SimulationSettings {
-  double dt = 0;                   // s
-  double periodic_width = 0;       // m; <= 0: not periodic
-  double gx = 0, gy = 0;           // m/s^2
-  ContactLaw disc_law;             // disc-disc contacts
-  double skin = 0;                 // neighbour-list skin, m
-  bool sort_discs = true;          // re-sort discs by cell at rebuilds (cache locality)
-  double thickness = 1e-3;          // m, out-of-plane (disc volume V = pi r^2 t, Eq. 1)
-  double max_overlap_fraction = 0.5;  // blow-up: overlap above this fraction of the smaller radius
-  // blow-up: (|kinetic| + elastic) above this factor times |initial| + |external work|
-  double max_energy_growth = 100.0;
-  int energy_check_interval = 1000;   // steps between energy checks (0: never)
-  // Book the disc-disc contacts' frictional and viscous dissipation for the energy audit. Off, the
-  // pair loop skips that bookkeeping (about 10 % of the benchmark's step); trajectories, sliding work
-  // (Eq. 2) and the blow-up checks are unchanged, but the audit's dissipation totals are incomplete
-  // and are not written.
-  bool energy_audit = true;
-};
 
 struct BlowUp {
   bool detected = false;

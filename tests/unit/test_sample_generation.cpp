@@ -12,9 +12,9 @@ using namespace dem2d;
 namespace {
 Scene periodic_box(double width) {
   Scene s;
-  s.periodic_width = width;
+  s.settings.periodic_width = width;
   s.density = 2650;
-  s.thickness = 1e-3;
+  s.settings.thickness = 1e-3;
   return s;
 }
 SampleSpec cmix(int count, std::uint64_t seed) {
@@ -45,7 +45,7 @@ BOOST_AUTO_TEST_CASE(no_overlap_and_inside_the_region_across_the_seam) {
   Scene s = periodic_box(0.015);
   const SampleSpec g = cmix(500, 3);
   generate_sample(s, g);
-  const double W = s.periodic_width;
+  const double W = s.settings.periodic_width;
   bool seam_crossed = false;
   for (std::size_t i = 0; i < s.discs.size(); ++i) {
     const DiscSpec& a = s.discs[i];

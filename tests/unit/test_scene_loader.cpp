@@ -136,17 +136,17 @@ BOOST_AUTO_TEST_CASE(base_scene_loads_with_the_documented_defaults) {
   BOOST_TEST(!s.allow_unstable_dt);
   BOOST_TEST(s.duration == 1e-3);
   // [domain] absent: not periodic, no gravity
-  BOOST_TEST(s.periodic_width == 0.0);
-  BOOST_TEST(s.gx == 0.0);
-  BOOST_TEST(s.gy == 0.0);
+  BOOST_TEST(s.settings.periodic_width == 0.0);
+  BOOST_TEST(s.settings.gx == 0.0);
+  BOOST_TEST(s.settings.gy == 0.0);
   // [material]
   BOOST_TEST(s.density == 2650.0);
-  BOOST_TEST(s.thickness == 1e-3);
-  BOOST_TEST(s.disc_law.kn == 1.2e6);
-  BOOST_TEST(s.disc_law.kt == 1.0e6);
-  BOOST_TEST(s.disc_law.mu == 0.4);
-  BOOST_TEST(s.disc_law.zeta_n == 0.1);
-  BOOST_TEST(s.disc_law.zeta_t == 0.1);  // tangential_damping_ratio defaults to damping_ratio
+  BOOST_TEST(s.settings.thickness == 1e-3);
+  BOOST_TEST(s.settings.disc_law.kn == 1.2e6);
+  BOOST_TEST(s.settings.disc_law.kt == 1.0e6);
+  BOOST_TEST(s.settings.disc_law.mu == 0.4);
+  BOOST_TEST(s.settings.disc_law.zeta_n == 0.1);
+  BOOST_TEST(s.settings.disc_law.zeta_t == 0.1);  // tangential_damping_ratio defaults to damping_ratio
   // discs
   BOOST_REQUIRE_EQUAL(s.discs.size(), 2u);
   BOOST_TEST(s.discs[0].x == 0.0);
@@ -170,21 +170,21 @@ BOOST_AUTO_TEST_CASE(base_scene_loads_with_the_documented_defaults) {
   BOOST_TEST(w.vy == 0.0);
   BOOST_TEST(w.nx == 0.0);
   BOOST_TEST(w.ny == 1.0);
-  BOOST_TEST(w.law.kn == s.disc_law.kn);
-  BOOST_TEST(w.law.kt == s.disc_law.kt);
-  BOOST_TEST(w.law.mu == s.disc_law.mu);
-  BOOST_TEST(w.law.zeta_n == s.disc_law.zeta_n);
-  BOOST_TEST(w.law.zeta_t == s.disc_law.zeta_t);
+  BOOST_TEST(w.law.kn == s.settings.disc_law.kn);
+  BOOST_TEST(w.law.kt == s.settings.disc_law.kt);
+  BOOST_TEST(w.law.mu == s.settings.disc_law.mu);
+  BOOST_TEST(w.law.zeta_n == s.settings.disc_law.zeta_n);
+  BOOST_TEST(w.law.zeta_t == s.settings.disc_law.zeta_t);
   BOOST_TEST(!w.glue_touching);
   // no bonds; bond law defaults to the material
   BOOST_TEST(s.bonds.empty());
-  BOOST_TEST(s.bond_law.kn == s.disc_law.kn);
+  BOOST_TEST(s.bond_law.kn == s.settings.disc_law.kn);
   // [checks], [neighbours], [output] defaults
-  BOOST_TEST(s.max_overlap_fraction == 0.5);
-  BOOST_TEST(s.max_energy_growth == 100.0);
-  BOOST_TEST(s.energy_check_interval == 1000);
-  BOOST_TEST(s.skin == 0.5 * 1.0e-4);  // half the smallest radius
-  BOOST_TEST(s.sort_discs);
+  BOOST_TEST(s.settings.max_overlap_fraction == 0.5);
+  BOOST_TEST(s.settings.max_energy_growth == 100.0);
+  BOOST_TEST(s.settings.energy_check_interval == 1000);
+  BOOST_TEST(s.settings.skin == 0.5 * 1.0e-4);  // half the smallest radius
+  BOOST_TEST(s.settings.sort_discs);
   BOOST_TEST(s.vtk_interval == 0);
   BOOST_TEST(s.state_times.empty());
   // derived time step: the lightest disc with the disc law and with the wall's law
@@ -192,8 +192,8 @@ BOOST_AUTO_TEST_CASE(base_scene_loads_with_the_documented_defaults) {
   const double crit = std::min(contact_critical_step(1.2e6, 1.0e6, 0.1, 0.1, 1 / m_min, 1 / m_min),
                                contact_critical_step(1.2e6, 1.0e6, 0.1, 0.1, 1 / m_min, 0.0));
   BOOST_TEST(s.dt_crit == crit, tt::tolerance(1e-14));
-  BOOST_TEST(s.dt == 0.1 * s.dt_crit, tt::tolerance(1e-14));
-  BOOST_TEST(s.steps == static_cast<long>(std::ceil(s.duration / s.dt - 1e-9)));
+  BOOST_TEST(s.settings.dt == 0.1 * s.dt_crit, tt::tolerance(1e-14));
+  BOOST_TEST(s.steps == static_cast<long>(std::ceil(s.duration / s.settings.dt - 1e-9)));
   BOOST_TEST(s.output_interval == std::max(1L, s.steps / 1000));
 }
 
@@ -202,7 +202,7 @@ BOOST_AUTO_TEST_CASE(time_preset_gives_its_dt_fraction) {
   const Scene explicit_step = load_scene(write("fraction.toml", replace(kBase, "dt_fraction = 0.1\n", "dt_fraction = 0.05\n")));
   const Scene preset = load_scene(write("preset.toml", replace(kBase, "dt_fraction = 0.1\n", "preset = \"reference\"\n")));
   BOOST_TEST(preset.dt_fraction == 0.05);
-  BOOST_TEST(preset.dt == explicit_step.dt);
+  BOOST_TEST(preset.settings.dt == explicit_step.settings.dt);
   for (const StepPreset& p : kStepPresets) {
     const Scene s = load_scene(write("each.toml", replace(kBase, "dt_fraction = 0.1\n", std::string("preset = \"") + p.name + "\"\n")));
     BOOST_TEST(s.dt_fraction == p.dt_fraction, p.name);
@@ -219,15 +219,15 @@ BOOST_AUTO_TEST_CASE(optional_tables_are_read) {
   t = replace(t, "damping_ratio = 0.1\n", "damping_ratio = 0.1\ntangential_damping_ratio = 0.3\n");
   const Scene s = load_scene(write("optional.toml", t));
   BOOST_TEST(s.name == "named");
-  BOOST_TEST(s.gx == 0.5);
-  BOOST_TEST(s.gy == -9.81);
-  BOOST_TEST(s.max_overlap_fraction == 0.25);
-  BOOST_TEST(s.energy_check_interval == 0);
-  BOOST_TEST(s.skin == 3e-5);
-  BOOST_TEST(!s.sort_discs);
+  BOOST_TEST(s.settings.gx == 0.5);
+  BOOST_TEST(s.settings.gy == -9.81);
+  BOOST_TEST(s.settings.max_overlap_fraction == 0.25);
+  BOOST_TEST(s.settings.energy_check_interval == 0);
+  BOOST_TEST(s.settings.skin == 3e-5);
+  BOOST_TEST(!s.settings.sort_discs);
   BOOST_TEST(s.output_interval == 7);
   BOOST_TEST(s.state_times.size() == 2u);
-  BOOST_TEST(s.disc_law.zeta_t == 0.3);
+  BOOST_TEST(s.settings.disc_law.zeta_t == 0.3);
   BOOST_TEST(s.walls[0].law.zeta_t == 0.3);  // the wall inherits the material's tangential ratio
 }
 
@@ -235,7 +235,7 @@ BOOST_AUTO_TEST_CASE(integers_accepted_for_numbers_and_normal_normalised) {
   std::string t = replace(kBase, "thickness_m = 1e-3", "thickness_m = 1");
   t = replace(t, "normal = [0.0, 1.0]", "normal = [0, 2]");
   const Scene s = load_scene(write("integers.toml", t));
-  BOOST_TEST(s.thickness == 1.0);
+  BOOST_TEST(s.settings.thickness == 1.0);
   BOOST_TEST(s.walls[0].ny == 1.0);
 }
 
@@ -388,11 +388,11 @@ BOOST_AUTO_TEST_CASE(dt_s_above_the_critical_step) {
   const std::string allowed = replace(t, above.str(), above.str() + "allow_unstable_dt = true\n");
   const Scene s = load_scene(write("dt_above_allowed.toml", allowed));
   BOOST_TEST(s.allow_unstable_dt);
-  BOOST_TEST(s.dt == 1.01 * crit, tt::tolerance(1e-15));
+  BOOST_TEST(s.settings.dt == 1.01 * crit, tt::tolerance(1e-15));
   BOOST_TEST(s.dt_crit == crit, tt::tolerance(1e-15));
   // below the critical step: fine without the flag
   const Scene b = load_scene(write("dt_below.toml", replace(kBase, "dt_fraction = 0.1\n", below.str())));
-  BOOST_TEST(b.dt == 0.99 * crit, tt::tolerance(1e-15));
+  BOOST_TEST(b.settings.dt == 0.99 * crit, tt::tolerance(1e-15));
   BOOST_TEST(b.dt_fraction == 0.0);
 }
 

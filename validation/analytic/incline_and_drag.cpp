@@ -22,14 +22,14 @@ void incline(CaseContext& c) {
   for (const Run run : {Run{"rolling", 20.0, 0.4, true}, Run{"sliding", 60.0, 0.2, false}}) {
     Scene s = load_validation_scene("analytic/scenes/disc_on_incline.toml");
     const double th = run.theta_deg * M_PI / 180.0;
-    s.disc_law.mu = run.mu;
+    s.settings.disc_law.mu = run.mu;
     Wall& w = s.walls[0];
     w.nx = -std::sin(th);
     w.ny = std::cos(th);
-    w.law = s.disc_law;
+    w.law = s.settings.disc_law;
     const double r = s.discs[0].radius;
-    const double m = s.density * M_PI * r * r * s.thickness;
-    const double delta_static = m * g * std::cos(th) / s.disc_law.kn;
+    const double m = s.density * M_PI * r * r * s.settings.thickness;
+    const double delta_static = m * g * std::cos(th) / s.settings.disc_law.kn;
     s.discs[0].x = (r - delta_static) * w.nx;
     s.discs[0].y = (r - delta_static) * w.ny;
     Simulation sim = build_simulation(s);
@@ -37,13 +37,13 @@ void incline(CaseContext& c) {
     const double tx = -w.ny, ty = w.nx;
     const double t1 = 0.005, t2 = s.duration;
     double u1 = 0, w1 = 0;
-    while (sim.time() < t1 - 0.5 * s.dt) sim.step();
+    while (sim.time() < t1 - 0.5 * s.settings.dt) sim.step();
     sim.observe();
     u1 = sim.vx_now(0) * tx + sim.vy_now(0) * ty;
     w1 = sim.omega_now(0);
     const double time1 = sim.time();
     long k = 0;
-    while (sim.time() < t2 - 0.5 * s.dt) {
+    while (sim.time() < t2 - 0.5 * s.settings.dt) {
       sim.step();
       if (++k % 200 == 0) {
         sim.observe();
@@ -79,7 +79,7 @@ void drag_sliding_work(CaseContext& c) {
   std::vector<std::vector<double>> rows;
   for (long k = 1; k <= s.steps; ++k) {
     sim.step();
-    if (sim.time() < t_onset - s.dt) work_before_onset = std::max(work_before_onset, sim.discs.sliding_work[0]);
+    if (sim.time() < t_onset - s.settings.dt) work_before_onset = std::max(work_before_onset, sim.discs.sliding_work[0]);
     if (k % 500 == 0) rows.push_back({sim.walls[1].dx_total, sim.discs.sliding_work[0], mu * N * std::max(0.0, sim.walls[1].dx_total - mu * N / kt)});
   }
   sim.observe();
@@ -90,7 +90,7 @@ void drag_sliding_work(CaseContext& c) {
   c.relative("sliding_work_ledger", "sliding work in the energy ledger (once per contact)", sim.ledger.sliding_work, mu * N * s_slid, 1e-9, "J",
              "closed form: W = mu N s (one contact: ledger = disc's W_i)", tol);
   c.absolute("friction_dissipation", "frictional dissipation of the energy audit (trapezoidal in the force)", sim.ledger.friction,
-             mu * N * s_slid, 0.5 * mu * N * v * s.dt, "J", "closed form: W = mu N s",
+             mu * N * s_slid, 0.5 * mu * N * v * s.settings.dt, "J", "closed form: W = mu N s",
              "the trapezoidal booking differs from |ft| d_delta_s only in the step the slip starts: at most (mu N / 2) v dt "
              "(contact/contact_law.hpp)");
   c.absolute("no_work_while_sticking", "sliding work before the spring reaches the Coulomb limit", work_before_onset, 0.0, 0.0, "J",

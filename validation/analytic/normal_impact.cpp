@@ -33,11 +33,11 @@ struct Outcome {
 // Two discs head-on (wall = false) or one disc onto a flat wall; dt = t_c / steps_per_contact.
 Outcome collide(bool wall, double zeta, int steps_per_contact) {
   Scene s = load_validation_scene(wall ? "analytic/scenes/disc_onto_flat_wall.toml" : "analytic/scenes/two_discs_head_on.toml");
-  s.disc_law.zeta_n = s.disc_law.zeta_t = zeta;
-  for (Wall& w : s.walls) w.law = s.disc_law;
-  const double m = s.density * M_PI * s.discs[0].radius * s.discs[0].radius * s.thickness;
+  s.settings.disc_law.zeta_n = s.settings.disc_law.zeta_t = zeta;
+  for (Wall& w : s.walls) w.law = s.settings.disc_law;
+  const double m = s.density * M_PI * s.discs[0].radius * s.discs[0].radius * s.settings.thickness;
   const double m_eff = wall ? m : 0.5 * m;
-  const double omega0 = std::sqrt(s.disc_law.kn / m_eff);
+  const double omega0 = std::sqrt(s.settings.disc_law.kn / m_eff);
   set_time_step(s, (M_PI / omega0) / steps_per_contact);
   Simulation sim = build_simulation(s);
   Outcome o;
@@ -68,8 +68,8 @@ void normal_impact(CaseContext& c) {
   for (const bool wall : {false, true}) {
     const std::string who = wall ? "disc_wall" : "disc_disc";
     Scene s = load_validation_scene(wall ? "analytic/scenes/disc_onto_flat_wall.toml" : "analytic/scenes/two_discs_head_on.toml");
-    const double m = s.density * M_PI * s.discs[0].radius * s.discs[0].radius * s.thickness;
-    const double omega0 = std::sqrt(s.disc_law.kn / (wall ? m : 0.5 * m));
+    const double m = s.density * M_PI * s.discs[0].radius * s.discs[0].radius * s.settings.thickness;
+    const double omega0 = std::sqrt(s.settings.disc_law.kn / (wall ? m : 0.5 * m));
     const Outcome o = collide(wall, 0.0, 50);
     const std::string src = "closed form, undamped linear spring (omega0^2 = kn/m_eff, m_eff = " + std::string(wall ? "m" : "m/2") + ")";
     const std::string tol = "issue 'solver core' case 1: within 0.5 % at dt = t_c/50";
@@ -105,8 +105,8 @@ void damped_restitution(CaseContext& c) {
         c.info(id, "observed order of the restitution error (50 -> 500 steps)", std::log10(err50 / err500), "-", "expected about 1");
       }
       Scene s = load_validation_scene(wall ? "analytic/scenes/disc_onto_flat_wall.toml" : "analytic/scenes/two_discs_head_on.toml");
-      const double m = s.density * M_PI * s.discs[0].radius * s.discs[0].radius * s.thickness;
-      const double omega0 = std::sqrt(s.disc_law.kn / (wall ? m : 0.5 * m));
+      const double m = s.density * M_PI * s.discs[0].radius * s.discs[0].radius * s.settings.thickness;
+      const double omega0 = std::sqrt(s.settings.disc_law.kn / (wall ? m : 0.5 * m));
       rows.push_back({wall ? 1.0 : 0.0, zeta, e, e50, e_ref, (fine.rec.t_end - fine.rec.t_start) * omega0, duration_no_tension(zeta, omega0) * omega0});
     }
   }

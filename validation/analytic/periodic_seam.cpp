@@ -21,7 +21,7 @@ struct PairOutcome {
 
 PairOutcome seam_pair(double centre) {
   Scene s = load_validation_scene("analytic/scenes/periodic_box.toml");
-  const double r = 1.5e-4, W = s.periodic_width;
+  const double r = 1.5e-4, W = s.settings.periodic_width;
   DiscSpec a, b;
   a.radius = b.radius = r;
   a.y = b.y = 1e-3;
@@ -49,7 +49,7 @@ void periodic_seam(CaseContext& c) {
   {  // a) free crossing
     Scene s = load_validation_scene("analytic/scenes/periodic_box.toml");
     Simulation sim = build_simulation(s);
-    const double x0 = s.discs[0].x, v = s.discs[0].vx, W = s.periodic_width;
+    const double x0 = s.discs[0].x, v = s.discs[0].vx, W = s.settings.periodic_width;
     sim.advance(s.steps);
     sim.observe();
     const double unwrapped = sim.discs.x[0] + sim.discs.x_image[0] * W;
@@ -58,7 +58,7 @@ void periodic_seam(CaseContext& c) {
     c.absolute("free_disc.image", "periodic image count", sim.discs.x_image[0], 1, 0, "-", "the disc crossed the seam once", "exact");
   }
   {  // b) a collision across the seam against the same collision mid-domain
-    const double W = load_validation_scene("analytic/scenes/periodic_box.toml").periodic_width;
+    const double W = load_validation_scene("analytic/scenes/periodic_box.toml").settings.periodic_width;
     const PairOutcome seam = seam_pair(0.0), middle = seam_pair(0.5 * W);
     c.relative("seam_collision.restitution", "restitution across the seam vs mid-domain", seam.restitution, middle.restitution, 1e-9, "-",
                "translation invariance: the same collision mid-domain (independent run)", "1e-9: positions differ by W/2, so round-off differs");
@@ -67,7 +67,7 @@ void periodic_seam(CaseContext& c) {
   }
   {  // c) momentum of a periodic box of colliding discs
     Scene s = load_validation_scene("analytic/scenes/periodic_box.toml");
-    const double W = s.periodic_width, r = 1.0e-4, H = 2.5e-3;
+    const double W = s.settings.periodic_width, r = 1.0e-4, H = 2.5e-3;
     gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, 7);
     s.discs.clear();

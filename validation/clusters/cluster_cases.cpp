@@ -57,7 +57,7 @@ Scene free_cluster_scene(const std::string& type, double x, double rim_speed, do
   for (std::size_t k = 0; k < centres.size(); ++k) {
     DiscSpec d;
     d.radius = r;
-    const double W = s.periodic_width;
+    const double W = s.settings.periodic_width;
     const double image = std::floor(centres[k].x() / W);
     d.x = centres[k].x() - image * W;
     d.x_image = static_cast<int>(image);
@@ -83,13 +83,13 @@ void free_cluster(CaseContext& c) {
     const double x = ct.name == "C7A" ? 0.0 : 1.0e-3;  // C7A straddles the periodic seam
     double omega = 0;
     Scene s = free_cluster_scene(ct.name, x, 1.0, &omega);
-    s.duration = 1e5 * s.dt;
+    s.duration = 1e5 * s.settings.dt;
     derive_time_step(s, 0);
     Simulation sim = build_simulation(s);
     sim.observe();
     auto momenta = [&](double& px, double& py, double& L) {
       px = py = L = 0;
-      const double W = s.periodic_width;
+      const double W = s.settings.periodic_width;
       for (std::size_t i = 0; i < sim.discs.size(); ++i) {
         const double m = sim.discs.mass[i], vx = sim.vx_now(i), vy = sim.vy_now(i);
         const double xu = sim.discs.x[i] + sim.discs.x_image[i] * W;
@@ -100,21 +100,21 @@ void free_cluster(CaseContext& c) {
     };
     double px0, py0, L0, px1, py1, L1;
     momenta(px0, py0, L0);
-    const Momentum lf0 = leapfrog_momentum(sim.discs, s.periodic_width);
+    const Momentum lf0 = leapfrog_momentum(sim.discs, s.settings.periodic_width);
     double max_strain = 0;
     for (int k = 0; k < 100; ++k) {
       sim.advance(1000);
       for (std::size_t b = 0; b < sim.bonds.size(); ++b) {
         const std::size_t i = static_cast<std::size_t>(sim.bonds.i[b]), j = static_cast<std::size_t>(sim.bonds.j[b]);
         double dx = sim.discs.x[j] - sim.discs.x[i];
-        dx -= s.periodic_width * std::round(dx / s.periodic_width);
+        dx -= s.settings.periodic_width * std::round(dx / s.settings.periodic_width);
         const double d = std::hypot(dx, sim.discs.y[j] - sim.discs.y[i]);
         max_strain = std::max(max_strain, std::fabs(d - sim.bonds.rest_length[b]) / sim.bonds.rest_length[b]);
       }
     }
     sim.observe();
     momenta(px1, py1, L1);
-    const Momentum lf1 = leapfrog_momentum(sim.discs, s.periodic_width);
+    const Momentum lf1 = leapfrog_momentum(sim.discs, s.settings.periodic_width);
     const double p0 = std::hypot(px0, py0);
     const std::string t = ct.name;
     c.bound(t + ".bond_strain", t + ": largest bond strain over 1e5 steps, rim speed 1 m/s", max_strain, 1e-3, true, "-",
@@ -136,13 +136,13 @@ void mass_conservation(CaseContext& c) {
   s.discs.clear();
   s.bonds.clear();
   s.clusters.clear();
-  s.periodic_width = 0;
+  s.settings.periodic_width = 0;
   double x = 0;
   for (const auto& ct : clusters::catalogue()) {
     Scene one = free_cluster_scene(ct.name, 1e-3, 1.0, nullptr);
     const int offset = static_cast<int>(s.discs.size());
     for (DiscSpec d : one.discs) {
-      d.x += d.x_image * one.periodic_width + x;
+      d.x += d.x_image * one.settings.periodic_width + x;
       d.x_image = 0;
       d.cluster = static_cast<int>(s.clusters.size());
       s.discs.push_back(d);
@@ -159,7 +159,7 @@ void mass_conservation(CaseContext& c) {
   s.damage.max_tension = 1e-12;
   s.damage.max_shear = 1e-12;
   s.damage.mode = clusters::DeclusterMode::table;
-  s.duration = 200 * s.dt;
+  s.duration = 200 * s.settings.dt;
   derive_time_step(s, 0);
   Simulation sim = build_simulation(s);
   const double m0 = std::accumulate(sim.discs.mass.begin(), sim.discs.mass.end(), 0.0);
@@ -228,7 +228,7 @@ DragBreak drag_until_break(double size_scale) {
   out.N = N;
   out.mu = s.walls[0].law.mu;
   out.mu_N_over_kt = out.mu * N / s.walls[0].law.kt;
-  out.threshold = s.damage.W0 * M_PI * r * r * s.thickness;
+  out.threshold = s.damage.W0 * M_PI * r * r * s.settings.thickness;
   for (long k = 0; k < 10 * s.steps && sim.break_events.empty(); ++k) {
     sim.step();
     if (k % 50 == 0) out.rows.push_back({sim.walls[1].dx_total - x0, sim.discs.sliding_work[static_cast<std::size_t>(sim.index_of_id()[2])], out.threshold});

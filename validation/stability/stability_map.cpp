@@ -48,7 +48,7 @@ constexpr double kRecommended = 0.2;     // upper end of the documented dt_fract
 constexpr double kPackingMargin = 1.5;
 
 void set_damping(Scene& s, double zeta) {
-  s.disc_law.zeta_n = s.disc_law.zeta_t = zeta;
+  s.settings.disc_law.zeta_n = s.settings.disc_law.zeta_t = zeta;
   s.bond_law.zeta_n = s.bond_law.zeta_t = zeta;
   for (Wall& w : s.walls) w.law.zeta_n = w.law.zeta_t = zeta;
 }
@@ -73,8 +73,8 @@ const PairVariant kPairs[] = {{"pair_normal", "bonded pair, kt = kn/10 (normal m
 // then calls stable: that is not the linear stability the closed form describes.
 Scene pair_scene(const PairVariant& v, double zeta) {
   Scene s = load_validation_scene("analytic/scenes/bonded_pair.toml");
-  s.disc_law.kt = v.kt_over_kn * s.disc_law.kn;
-  s.bond_law = s.disc_law;
+  s.settings.disc_law.kt = v.kt_over_kn * s.settings.disc_law.kn;
+  s.bond_law = s.settings.disc_law;
   DiscSpec &a = s.discs[0], &b = s.discs[1];
   const bool normal = v.kt_over_kn < 1;
   a.vx = normal ? 0.01 : 0.0;
@@ -85,7 +85,7 @@ Scene pair_scene(const PairVariant& v, double zeta) {
   const double orbital = (a.x - cx) * a.vy - (a.y - cy) * a.vx + (b.x - cx) * b.vy - (b.y - cy) * b.vx;  // per unit mass (equal discs)
   a.omega = b.omega = -orbital / (2 * 0.5 * a.radius * a.radius);
   set_damping(s, zeta);
-  s.energy_check_interval = 0;  // the growth test decides (growth_test.hpp)
+  s.settings.energy_check_interval = 0;  // the growth test decides (growth_test.hpp)
   return s;
 }
 
@@ -93,7 +93,7 @@ Scene pair_scene(const PairVariant& v, double zeta) {
 // omega_t^2 = 3 kt (1/m_i + 1/m_j), whose dashpot (sized with the translational m_eff) damps it at sqrt(3) zeta.
 std::vector<Mode> pair_modes(const Scene& s) {
   double inv_m = 0;
-  for (const DiscSpec& d : s.discs) inv_m += 1.0 / (s.density * M_PI * d.radius * d.radius * s.thickness);
+  for (const DiscSpec& d : s.discs) inv_m += 1.0 / (s.density * M_PI * d.radius * d.radius * s.settings.thickness);
   return {{std::sqrt(s.bond_law.kn * inv_m), s.bond_law.zeta_n}, {std::sqrt(3 * s.bond_law.kt * inv_m), std::sqrt(3.0) * s.bond_law.zeta_t}};
 }
 
@@ -140,7 +140,7 @@ bool packing_unstable(const Packing& p, double zeta, double fraction) {
   set_damping(s, zeta);
   Simulation sim = p.sim;  // the compacted state, bonds and contact histories included
   sim.settings.dt = fraction * scene_critical_step(s);
-  sim.settings.disc_law = s.disc_law;
+  sim.settings.disc_law = s.settings.disc_law;
   sim.settings.energy_check_interval = 0;
   sim.bonds.zeta_n = sim.bonds.zeta_t = zeta;
   for (Wall& w : sim.walls) w.law.zeta_n = w.law.zeta_t = zeta;
