@@ -119,11 +119,7 @@ void NeighbourList::cell_coords(int id, int& cx, int& cy) const {
 }
 
 void NeighbourList::sort_by_cell(Discs& d) {
-  for (auto* v : {&d.x, &d.y, &d.theta, &d.vx, &d.vy, &d.omega, &d.radius,
-                  &d.mass, &d.inv_mass, &d.inv_inertia, &d.sliding_work, &d.break_work})
-    permute(*v, order_, scratch_d_);
-  for (auto* v : {&d.x_image, &d.id, &d.cluster}) permute(*v, order_, scratch_i_);
-  permute(d.glued, order_, scratch_u8_);
+  d.for_each_field([this](auto& field, auto) { permute(field, order_, scratch_for(field)); });
   permute(cell_of_, order_, scratch_i_);
 }
 

@@ -75,6 +75,9 @@ class NeighbourList {
   std::vector<double> scratch_d_;
   std::vector<std::int32_t> scratch_i_;
   std::vector<std::uint8_t> scratch_u8_;
+  std::vector<double>& scratch_for(const std::vector<double>&) { return scratch_d_; }
+  std::vector<std::int32_t>& scratch_for(const std::vector<std::int32_t>&) { return scratch_i_; }
+  std::vector<std::uint8_t>& scratch_for(const std::vector<std::uint8_t>&) { return scratch_u8_; }
 };
 
 }  // namespace dem2d

@@ -1,19 +1,11 @@
 #include "core/discs.hpp"
 
 #include <cmath>
-#include <limits>
 
 namespace dem2d {
 
 void Discs::resize(std::size_t n) {
-  for (auto* v : {&x, &y, &theta, &vx, &vy, &omega, &radius, &mass, &inv_mass,
-                  &inv_inertia, &sliding_work})
-    v->resize(n, 0.0);
-  break_work.resize(n, std::numeric_limits<double>::infinity());
-  x_image.resize(n, 0);
-  id.resize(n, 0);
-  cluster.resize(n, -1);
-  glued.resize(n, 0);
+  for_each_field([n](auto& field, auto fill) { field.resize(n, fill); });
 }
 
 void Discs::set_properties(std::size_t i, double r, double density, double thickness) {

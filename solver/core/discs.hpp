@@ -4,6 +4,7 @@
 // (docs/design.md section 2.1). Velocities are stored at half steps (central difference, sim/simulation.hpp);
 // the forces live with the simulation (packed per disc for the hot loop).
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace dem2d {
@@ -21,6 +22,21 @@ struct Discs {
   std::vector<double> sliding_work;     // W_i of Eq. 2-3, J (never decreases)
   std::vector<double> break_work;       // W_i at which the disc breaks off its cluster (Eq. 1), J; inf: never
   std::vector<std::uint8_t> glued;      // 1: moves with the top boundary (shear test)
+
+  // The per-disc fields, declared once: f(field, value of a new disc) for each, in the order of the
+  // checkpoint. Resizing, the re-sort by cell (contact/neighbour_list.cpp) and the checkpoint
+  // (sim/checkpoint.cpp) go through this list, so a new per-disc field is one member and one line here.
+  // (The disc-state CSV writes the scene's disc row, core/disc_spec.hpp, which the loader reads back:
+  // a file format, not this list.)
+  template <class F>
+  void for_each_field(F&& f) {
+    constexpr double never = std::numeric_limits<double>::infinity();
+    f(x, 0.0); f(y, 0.0); f(theta, 0.0); f(vx, 0.0); f(vy, 0.0); f(omega, 0.0);
+    f(radius, 0.0); f(mass, 0.0); f(inv_mass, 0.0); f(inv_inertia, 0.0);
+    f(sliding_work, 0.0); f(break_work, never);
+    f(x_image, std::int32_t{0}); f(id, std::int32_t{0}); f(cluster, std::int32_t{-1});
+    f(glued, std::uint8_t{0});
+  }
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);

@@ -56,13 +56,7 @@ void Simulation::transfer(A& a, std::vector<std::int32_t>& start, std::vector<st
   a.io(time_);
   a.io(disp_bound_);
   a.io(ledger);
-  for (auto* v : {&discs.x, &discs.y, &discs.theta, &discs.vx, &discs.vy, &discs.omega, &discs.radius, &discs.mass,
-                  &discs.inv_mass, &discs.inv_inertia, &discs.sliding_work, &discs.break_work})
-    a.io(*v);
-  a.io(discs.x_image);
-  a.io(discs.id);
-  a.io(discs.cluster);
-  a.io(discs.glued);
+  discs.for_each_field([&a](auto& field, auto) { a.io(field); });
   a.io(force_);
   a.io(start);
   a.io(partner);
