@@ -12,6 +12,7 @@
 #include "clusters/catalogue.hpp"
 #include "clusters/reference_tables.hpp"
 #include "core/time_step.hpp"
+#include "damage/damage_criterion.hpp"
 #include "io/contacts_csv.hpp"
 #include "io/disc_state_csv.hpp"
 #include "io/json.hpp"
@@ -265,20 +266,21 @@ void read_sample(TomlTable& t, Scene& s, double default_scale) {
   }
 }
 
+// Each criterion of damage/damage_criteria.cpp is on when the table gives one of its keys.
 void read_damage(TomlTable& t, Scene& s) {
   DamageSettings& d = s.damage;
-  if (t.has("W0_J_m3")) {
-    d.sliding_work = true;
-    d.W0 = t.number("W0_J_m3", Range::positive());
-  }
-  if (t.has("max_bond_tension_N") || t.has("max_bond_shear_N")) {
-    d.overstress = true;
-    d.max_tension = t.number("max_bond_tension_N", d.max_tension, Range::positive());
-    d.max_shear = t.number("max_bond_shear_N", d.max_shear, Range::positive());
+  std::string all_keys;
+  for (const DamageCriterion& c : damage_criteria()) {
+    for (const CriterionKey& k : c.keys) {
+      all_keys += (all_keys.empty() ? "" : " / ") + std::string(k.key);
+      if (!t.has(k.key)) continue;
+      d.*c.enabled = true;
+      d.*k.field = t.number(k.key, Range::positive());
+    }
   }
   const std::string mode = t.text("declustering", "table", {"table", "rigidity"});
   d.mode = clusters::parse_decluster_mode(mode);
-  if (!d.enabled()) t.refuse("W0_J_m3", "a [damage] table needs a criterion: W0_J_m3 and/or max_bond_tension_N / max_bond_shear_N");
+  if (!d.enabled()) t.refuse(damage_criteria().front().keys.front().key, "a [damage] table needs a criterion: one of " + all_keys);
   t.finish();
 }
 

@@ -1,4 +1,4 @@
-// Damage and declustering during a run (paper section II): the criteria mark discs, the cluster's
+// Damage and declustering during a run (paper section II): the criteria (damage/damage_criteria.cpp) mark discs, the cluster's
 // declustering rule (Table 1 or rigidity) decides what remains, bonds that no longer join two discs
 // of one fragment are removed, and every break is recorded.
 #include <algorithm>
@@ -6,15 +6,16 @@
 #include <limits>
 #include <map>
 
+#include "damage/damage_criterion.hpp"
 #include "sim/simulation.hpp"
 
 namespace dem2d {
 
 void Simulation::apply_damage() {
   if (clusters.clusters.empty()) return;
-  const std::size_t n = discs.size();
   // 1. which discs break (criteria only decide that)
   std::map<std::int32_t, std::vector<std::int32_t>> broken;  // cluster -> disc indices
+  std::map<std::int32_t, const char*> why;                   // disc index -> the criterion that marked it
   auto bond_loads = [&](std::size_t i, double& t, double& sh) {
     t = 0;
     sh = 0;
@@ -24,17 +25,18 @@ void Simulation::apply_damage() {
         sh = std::max(sh, std::fabs(bonds.ft[k]));
       }
   };
-  if (damage.sliding_work)
-    for (std::size_t i = 0; i < n; ++i)
-      if (discs.sliding_work[i] >= discs.break_work[i]) broken[discs.cluster[i]].push_back(static_cast<std::int32_t>(i));
-  if (damage.overstress) {
-    for (std::size_t k = 0; k < bonds.size(); ++k) {
-      if (bonds.cluster[k] < 0 || static_cast<std::size_t>(bonds.cluster[k]) >= clusters.clusters.size()) continue;  // a plain [[bond]]
-      if (-bonds.fn[k] <= damage.max_tension && std::fabs(bonds.ft[k]) <= damage.max_shear) continue;
-      for (const std::int32_t e : {bonds.i[k], bonds.j[k]}) {
-        auto& list = broken[discs.cluster[static_cast<std::size_t>(e)]];
-        if (std::find(list.begin(), list.end(), e) == list.end()) list.push_back(e);
-      }
+  // the criteria in table order (damage/damage_criteria.cpp); a disc is listed once, under the first
+  // criterion that marks it
+  const CriterionInput input{discs, bonds, clusters.clusters.size()};
+  for (const DamageCriterion& criterion : damage_criteria()) {
+    if (!(damage.*criterion.enabled)) continue;
+    marked_.clear();
+    criterion.mark(input, damage, marked_);
+    for (const std::int32_t e : marked_) {
+      auto& list = broken[discs.cluster[static_cast<std::size_t>(e)]];
+      if (std::find(list.begin(), list.end(), e) != list.end()) continue;
+      list.push_back(e);
+      why[e] = criterion.name;
     }
   }
   if (broken.empty()) return;
@@ -61,8 +63,7 @@ void Simulation::apply_damage() {
       e.disc_id = discs.id[i];
       e.cluster = c;
       e.cluster_type = cl.shape.type_name;
-      e.criterion = criterion ? criterion
-                              : (damage.sliding_work && discs.sliding_work[i] >= discs.break_work[i] ? "sliding_work" : "overstress");
+      e.criterion = criterion ? criterion : why.at(static_cast<std::int32_t>(i));
       e.sliding_work = discs.sliding_work[i];
       e.threshold_work = discs.break_work[i];
       bond_loads(i, e.max_bond_tension, e.max_bond_shear);

@@ -153,6 +153,7 @@ class Simulation {
   std::int32_t bad_i_ = -1, bad_j_ = -1;
   bool bad_bond_ = false;  // the flagged pair is a bond (deformed beyond the overlap limit)
   std::vector<std::int32_t> index_of_id_;
+  std::vector<std::int32_t> marked_;  // scratch of apply_damage: the discs a criterion marks
 
   // Wall contacts: candidates per wall, and up to kSlots tangential histories per disc, each tagged
   // with the step it was last touched at (a history not touched at the previous step has ended).
