@@ -13,6 +13,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "validation" / "shear"))
 import shear_report  # noqa: E402
+from case_factors import TAG as FACTORS_TAG  # noqa: E402
 
 WIDTH, THICKNESS = 0.004, 0.002  # m: not the shear scenes' 6 mm x 1 mm, so nothing hard-coded passes
 AREA = WIDTH * THICKNESS
@@ -39,7 +40,11 @@ def write_run(root, name, bc):
     folder = root / "runs" / name
     folder.mkdir(parents=True)
     (root / "scenes").mkdir(exist_ok=True)
-    (root / "scenes" / f"{name}.toml").write_text(f"[material]\nthickness_m = {THICKNESS}\n")
+    grain, state = name.split("_")[:2]  # the test's own case names
+    factors = {"role": "shear", "grain": grain, "state": state, "bc": bc, "damage": name.endswith("_damage"),
+               "variant": "", "preparation": f"{grain}_{state}"}
+    (root / "scenes" / f"{name}.toml").write_text(f"# synthetic scene\n{FACTORS_TAG}{json.dumps(factors)}\n"
+                                                  f"[material]\nthickness_m = {THICKNESS}\n")
     (folder / "summary.json").write_text(json.dumps({"scene": f"scenes/{name}.toml", "name": name, "discs": 3,
                                                      "time_s": 0.01, "cpu_s": 1.0, "wall_s": 1.0}))
     with open(folder / "timeseries.csv", "w") as f:

@@ -78,8 +78,18 @@ def final_breakage(run):
     return run.column("breakage_factor_paper_d50")[-1] if run.has("breakage_factor_paper_d50") else 1.0
 
 
+def role(grain, state, bc, damage):
+    """The key of one case of the paper's matrix in a `runs` dict (grain, state, bc, damage: bool),
+    built from its factors; a key is never parsed back into them."""
+    return f"{grain}_{state}_{bc}_{'damage' if damage else 'nodamage'}"
+
+
+# each damage case of the matrix -> its no-damage twin
+TWINS = {role(g, s, b, True): role(g, s, b, False) for g in GRAINS for s in STATES for b in BCS}
+
+
 def twin_of(name):
-    return name[: -len("_damage")] + "_nodamage" if name.endswith("_damage") else None
+    return TWINS.get(name)
 
 
 def damage_problem(runs, name):
@@ -327,7 +337,7 @@ def loose_cv_damage_unloads(runs, usable, claim):
 def evaluate(runs, claims=None):
     """Every claim's metric (and the per-state CV/CS ratios) on `runs` (role name -> run)."""
     claims = claims or load_claims()
-    damage = sorted(n for n in runs if n.endswith("_damage") and n.count("_") == 3)
+    damage = sorted(n for n in TWINS if n in runs)
     usable = [n for n in damage if not damage_problem(runs, n)]
     ratios_nd = cv_cs_ratios(runs, "nodamage", usable)
     ratios_d = cv_cs_ratios(runs, "damage", usable)
@@ -365,8 +375,10 @@ def compare(ck, runs):
             row = ck.band(f"paper.{cid}", "value", title, m.value, low, high, "-", rs, c["why"], notes)
         row["verdict"], row["pass"] = v, v == "reproduced"
     rows = []
+    # every shear run: the paper's matrix (by role) and a campaign's variants (by their scene's factors)
+    matrix = {role(g, st, b, d) for g in ["Single"] + GRAINS for st in STATES for b in BCS for d in (False, True)}
     for n, r in runs.items():
-        if n.count("_") >= 3:
+        if n in matrix or (getattr(r, "factors", None) or {}).get("role") == "shear":
             z = shear_zone(r)
             if z:
                 rows.append((n, z))

@@ -13,18 +13,21 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 import dem2d  # noqa: E402  (the run-folder reader, python/dem2d; standard library here)
+import case_factors  # noqa: E402  (validation/shear: a case's factors from its scene)
 from dem2d.tables import read_meta  # noqa: E402,F401  (re-exported: the disc-state '# key = value' lines)
 from dem2d.tables import read_rows as read_csv  # noqa: E402  (re-exported: rows of a dem2d CSV as dicts)
 
 
 class Run:
-    """One run folder: its summary, time series, final layer profile and scene name."""
+    """One run folder: its summary, time series, final layer profile, scene name and the factors its
+    scene states (case_factors.py; None for a scene without them)."""
 
     def __init__(self, folder):
         run = dem2d.load_run(folder)
         self.folder = run.folder
         self.name = run.name
         self.summary = run.summary
+        self.factors = case_factors.of_run(self.folder, self.summary)
         self.series = run.timeseries_table.rows()
         layers = run.table("layers_final.csv")
         self.layers = layers.rows() if layers else []
@@ -93,8 +96,8 @@ def load_runs(runs_dir):
 
 
 def shear_cases(runs):
-    """The shear runs of a shear campaign (names <type>_<state>_<bc>_<damage>[...]), not its preparations."""
-    return {n: r for n, r in runs.items() if n.count("_") >= 3}
+    """The shear runs of a shear campaign (factors role "shear"), not its preparations."""
+    return {n: r for n, r in runs.items() if (r.factors or {}).get("role") == "shear"}
 
 
 def sample_geometry(state_csv, width, tooth_height, thickness=1e-3):

@@ -107,8 +107,7 @@ def check_shear(ck, runs, profile, root):
     window = 0.1e-3
     worst = {"force": (0, ""), "residual": (0, ""), "top": (0, ""), "layers": (0, "")}
     for name, r in shear_cases(runs).items():
-        grain, state, bc = name.split("_")[:3]
-        if bc == "cs":
+        if r.factors["bc"] == "cs":
             means = r.window_means(r.top_force(), window)
             dev = max(abs(m - target) / target for m in means)
             ck.at_most(name, "top_force", f"{name}: top force, largest deviation of its 0.1 mm means from {target:.4g} N", dev, 0.02, "-",
@@ -138,8 +137,7 @@ def glued_discs_exact(ck, runs):
     """Glued discs: identified from the prepared state (touching the top), compared at the end."""
     worst_name, moved, count = "", 0.0, 0
     for name, r in shear_cases(runs).items():
-        grain, state = name.split("_")[:2]
-        prep = r.folder.parent / f"{grain}_{state}" / "state_final.csv"
+        prep = r.folder.parent / r.factors["preparation"] / "state_final.csv"
         meta = read_meta(prep)
         top, width = float(meta["wall top y_m"]), float(meta["periodic_width_m"])
         start = {int(d["id"]): d for d in read_csv(prep) if d["y"] + d["radius"] > top}
@@ -241,7 +239,7 @@ def breakage_data(runs, out):
     folder.mkdir(parents=True, exist_ok=True)
     series = []
     for name, r in shear_cases(runs).items():
-        if not name.endswith("_damage"):
+        if not r.factors["damage"]:
             continue
         write_breakage_curve(folder / f"{name}.csv", r)
         series.append(name)
@@ -373,7 +371,7 @@ def angularity_vs_breakage(ck, runs, out, report, dem2d):
     for grain in ("C3", "C4", "C5A"):
         rates = []
         for name, r in shear_cases(runs).items():
-            if name.startswith(grain + "_") and name.endswith("_damage"):
+            if r.factors["grain"] == grain and r.factors["damage"]:
                 w, b = r.column("sliding_work_per_area_J_m2")[-1], r.column("breakage_factor_paper_d50")[-1]
                 if w > 0:
                     rates.append((b - 1) / w)
