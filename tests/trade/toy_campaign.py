@@ -23,6 +23,7 @@ sys.path.insert(0, str(REPO / "validation" / "trade"))
 import make_trade_scenes as mts  # noqa: E402
 import trade_ensembles as te  # noqa: E402
 import trade_stats as ts  # noqa: E402
+import report_checks  # noqa: E402  (validation/shear, on the path through make_trade_scenes)
 
 SCENES = "validation/shear/scenes"  # relative to the toy root, as in the repository (the scenes' discs_file paths)
 
@@ -75,7 +76,7 @@ def main():
         n = run_cases(root, str(Path(args.dem2d).resolve()))
         report = root / "report"
         report.mkdir(exist_ok=True)
-        (report / "results.json").write_text(json.dumps({"sections": [], "checks": [], "figures": []}))
+        report_checks.new_results(report / "results.json", "trade toy report", "toy")  # the report trade_report adds to
         run = subprocess.run([sys.executable, str(REPO / "validation/trade/trade_report.py"), "--runs", str(root / "runs" / mts.TOY.campaign),
                               "--report", str(report), "--scenes", str(scenes)], capture_output=True, text=True)
         print(run.stdout, end="")

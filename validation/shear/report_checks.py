@@ -9,6 +9,35 @@ info (a recorded value without a verdict); band (a claim of the paper: low <= m 
 import json
 import math
 import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "reports"))
+import results_schema  # noqa: E402  (docs/schemas/results.schema.json: the one schema, shared with the C++ harness)
+
+
+def new_results(results_path, title, profile):
+    """Starts a report's results.json when no harness run wrote one (a campaign's report alone, e.g.
+    make paper-report): no section, check or figure yet. The Python side writes results.json only
+    here and in Checks.merge_into."""
+    git = subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    _write({"title": title, "generated_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "profile": profile,
+            "solver": {"version": "0.1", "git": git or "unknown", "build": "Release"}, "sections": [], "checks": [], "figures": []},
+           Path(results_path))
+
+
+def _write(results, results_path):
+    """Validates against the schema, then replaces the file atomically: an invalid report is never written."""
+    problems = results_schema.validate(results)
+    if problems:
+        raise results_schema.ResultsError(f"{results_path}: not written, {len(problems)} problem(s) with the schema:\n"
+                                          + "\n".join("  - " + q for q in problems))
+    tmp = results_path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(results, indent=1))
+    os.replace(tmp, results_path)
 
 
 class Checks:
@@ -65,7 +94,5 @@ class Checks:
         results["sections"].append({"id": self.section, "title": title, "text": text})
         results["checks"] = [c for c in results["checks"] if c["section"] != self.section] + self.checks
         results["figures"] = [f for f in results["figures"] if f["section"] != self.section] + self.figures
-        tmp = results_path.with_suffix(".json.tmp")
-        tmp.write_text(json.dumps(results, indent=1))
-        os.replace(tmp, results_path)
+        _write(results, Path(results_path))
         return [c["id"] for c in self.checks if c["verdict"] == "fail"]

@@ -29,6 +29,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import make_scenes  # noqa: E402
 import golden  # noqa: E402
 import paper_comparisons  # noqa: E402
+import report_checks  # noqa: E402
 from report_checks import Checks  # noqa: E402
 from shear_metrics import cross_section, load_runs, read_csv, read_meta, sample_geometry, shear_cases, stress_kPa, stress_ratio  # noqa: E402
 
@@ -510,11 +511,7 @@ def main():
     golden.compare(regression, shear_cases(runs), args.profile)
     results_path = report / "results.json"
     if not results_path.exists():  # a report of this campaign alone (make paper-report)
-        git = subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
-        results_path.write_text(json.dumps(
-            {"title": f"dem2d shear campaign report: {args.profile}", "generated_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
-             "profile": args.profile, "solver": {"version": "0.1", "git": git or "unknown", "build": "Release"},
-             "sections": [], "checks": [], "figures": []}, indent=1))
+        report_checks.new_results(results_path, f"dem2d shear campaign report: {args.profile}", args.profile)
     for c in ck.checks:  # properties that hold by construction: counted apart from the comparisons
         if c["id"].rsplit(".", 1)[-1] in INVARIANTS:
             c["invariant"] = True
