@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "boundaries/wall_motion_law.hpp"
 #include "boundaries/servo.hpp"
 #include "sim/simulation.hpp"
 
@@ -37,7 +38,7 @@ RestMeasure measure_rest(const Simulation& sim) {
   m.unbalanced_force_ratio = mean_fn > 0 ? mean_unbalanced / mean_fn : (mean_unbalanced > 0 ? INFINITY : 0.0);
   m.kinetic_energy_ratio = sim.ledger.elastic > 0 ? kinetic / sim.ledger.elastic : (kinetic != 0 ? INFINITY : 0.0);
   for (const Wall& w : sim.walls) {
-    if (w.motion != WallMotion::servo) continue;
+    if (!motion_law(w.motion).holds_target) continue;
     m.servo_force_error = std::max(m.servo_force_error, std::fabs(servo_force_error(w)) / std::hypot(w.load_fx, w.load_fy));
   }
   return m;

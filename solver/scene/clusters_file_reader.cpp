@@ -7,7 +7,7 @@
 
 #include "io/text_file.hpp"
 #include "io/input_error.hpp"
-#include "scene/toml_reader.hpp"
+#include "io/toml_reader.hpp"
 
 namespace dem2d {
 

@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "boundaries/wall_motion_law.hpp"
 #include "contact/neighbour_list.hpp"
 #include "core/time_step.hpp"
 #include "io/input_error.hpp"
@@ -146,7 +147,7 @@ double scene_critical_step(const Scene& s) {
     dt = std::min(dt, contact_critical_step(b.kn, b.kt, b.zeta_n, b.zeta_t, 1 / m_min, 1 / m_min));
   }
   for (const Wall& w : s.walls) {
-    const double inv_w = w.motion == WallMotion::load ? 1.0 / w.mass : 0.0;
+    const double inv_w = motion_law(w.motion).force_driven ? 1.0 / w.mass : 0.0;
     dt = std::min(dt, contact_critical_step(w.law.kn, w.law.kt, w.law.zeta_n, w.law.zeta_t, 1 / m_min, inv_w));
   }
   return dt;

@@ -12,6 +12,7 @@
 #include "clusters/catalogue.hpp"
 #include "clusters/reference_tables.hpp"
 #include "core/time_step.hpp"
+#include "boundaries/wall_motion_law.hpp"
 #include "damage/damage_criterion.hpp"
 #include "io/contacts_csv.hpp"
 #include "io/disc_state_csv.hpp"
@@ -25,7 +26,7 @@
 #include "scene/clusters_file_reader.hpp"
 #include "scene/scene_clusters.hpp"
 #include "scene/step_presets.hpp"
-#include "scene/toml_reader.hpp"
+#include "io/toml_reader.hpp"
 #include "scene/touching.hpp"
 
 namespace dem2d {
@@ -162,23 +163,18 @@ Wall read_wall(TomlTable& t, const Scene& s, const DiscStateFile& state) {
     w.period = s.settings.periodic_width / whole;
     w.height = 0.5 * w.period * std::tan(angle * M_PI / 180.0);
   }
-  const std::string motion = t.text("motion", "velocity", {"velocity", "load", "servo"});
+  // the motion law (boundaries/wall_motion_laws.cpp) reads its own keys
+  std::set<std::string> motions;
+  for (const WallMotionLaw& law : wall_motion_laws()) motions.insert(law.name);
+  const std::string motion = t.text("motion", "velocity", motions);
+  const WallMotionLaw& law = *std::find_if(wall_motion_laws().begin(), wall_motion_laws().end(),
+                                           [&](const WallMotionLaw& l) { return motion == l.name; });
   const auto v = t.pair("velocity_m_s", {0, 0});
   w.vx = v[0];
   w.vy = v[1];
-  if (motion == "load" || motion == "servo") {
-    w.motion = motion == "load" ? WallMotion::load : WallMotion::servo;
-    const auto f = t.pair("load_N");
-    w.load_fx = f[0];
-    w.load_fy = f[1];
-    if (motion == "load") {
-      w.mass = t.number("mass_kg", Range::positive());
-    } else {
-      if (!(w.load_fx * w.nx + w.load_fy * w.ny > 0))
-        t.refuse("load_N", "the servo's target force must press towards the discs (along the wall's normal)");
-      w.servo_gain = t.number("servo_gain", 0.1, Range{0, 1, true, true});
-      w.servo_max_speed = t.number("servo_max_speed_m_s", Range::positive());
-    }
+  w.motion = law.id;
+  law.read(t, w);
+  if (law.free_normal) {
     // the normal velocity evolves; keep only the prescribed tangential part
     const double vt = -w.vx * w.ny + w.vy * w.nx;
     w.vx = -vt * w.ny;

@@ -17,12 +17,12 @@
 #include <sstream>
 
 #include "io/input_error.hpp"
+#include "boundaries/wall_motion_law.hpp"
 #include "sim/simulation.hpp"
 
 namespace dem2d {
 
 namespace {
-const char* motion_name(WallMotion m) { return m == WallMotion::velocity ? "velocity" : m == WallMotion::load ? "load" : "servo"; }
 
 std::string num(double v) {
   char b[40];
@@ -44,7 +44,7 @@ ContactsFile Simulation::contacts() const {
   f.meta["time_s"] = num(time_);
   f.meta["neighbour_displacement_bound_m"] = num(disp_bound_);
   for (const Wall& w : walls)
-    f.meta["wall " + w.name] = std::string(motion_name(w.motion)) + " " + num(w.vx) + " " + num(w.vy) + " " + num(w.fx) + " " + num(w.fy) + " " +
+    f.meta["wall " + w.name] = std::string(motion_law(w.motion).name) + " " + num(w.vx) + " " + num(w.vy) + " " + num(w.fx) + " " + num(w.fy) + " " +
                                std::to_string(w.contacts);
   const std::size_t n = discs.size();
   const double W = settings.periodic_width;
@@ -296,11 +296,11 @@ void Simulation::continue_from(const ContactsFile& f) {
       int contacts = 0;
       if (!(in >> motion >> vx >> vy >> fx >> fy >> contacts))
         throw InputError(f.path, 0, "wall " + wl.name, "must be \"<motion> <vx> <vy> <fx> <fy> <contacts>\"");
-      if (motion == motion_name(wl.motion)) {
+      if (motion == motion_law(wl.motion).name) {
         wl.fx = fx;
         wl.fy = fy;
         wl.contacts = contacts;
-        if (wl.motion != WallMotion::velocity) {
+        if (motion_law(wl.motion).free_normal) {
           wl.vx = vx;
           wl.vy = vy;
         }

@@ -1,6 +1,7 @@
 // Energies and contact counts of the current (observed) step; see sim/energy_ledger.hpp.
 #include <cmath>
 
+#include "boundaries/wall_motion_law.hpp"
 #include "sim/simulation.hpp"
 
 namespace dem2d {
@@ -19,7 +20,7 @@ double Simulation::kinetic_energy() const {
     ke += 0.5 * discs.mass[i] * (vx * vx - ax * ax + vy * vy - ay * ay) + 0.5 * (om * om - aw * aw) / discs.inv_inertia[i];
   }
   for (const Wall& w : walls) {
-    if (w.motion != WallMotion::load) {
+    if (!motion_law(w.motion).force_driven) {
       // a prescribed wall's glued discs move at its velocity
       ke += 0.5 * glued_mass(w) * (w.vx * w.vx + w.vy * w.vy);
       continue;
@@ -45,9 +46,10 @@ double Simulation::kinetic_energy_whole_step() const {
     ke += 0.5 * discs.mass[i] * (vx * vx + vy * vy) + 0.5 * om * om / discs.inv_inertia[i];
   }
   for (const Wall& w : walls) {
-    const double mass = (w.motion == WallMotion::load ? w.mass : 0.0) + glued_mass(w);
+    const bool driven = motion_law(w.motion).force_driven;
+    const double mass = (driven ? w.mass : 0.0) + glued_mass(w);
     double vn = w.vx * w.nx + w.vy * w.ny;
-    if (w.motion == WallMotion::load) vn += ((w.load_fx + w.fx) * w.nx + (w.load_fy + w.fy) * w.ny) / mass * h;
+    if (driven) vn += ((w.load_fx + w.fx) * w.nx + (w.load_fy + w.fy) * w.ny) / mass * h;
     const double vt = -w.vx * w.ny + w.vy * w.nx;
     ke += 0.5 * mass * (vn * vn + vt * vt);
   }

@@ -1,3 +1,4 @@
+#include "boundaries/wall_motion_law.hpp"
 #include "sim/simulation.hpp"
 #include "sim/blow_up_rule.hpp"
 
@@ -52,7 +53,7 @@ void Simulation::initialise() {
     discs.omega[i] -= h * force_[i].tq * discs.inv_inertia[i];
   }
   for (Wall& w : walls) {
-    if (w.motion != WallMotion::load) continue;
+    if (!motion_law(w.motion).force_driven) continue;
     const double fnorm = ((w.load_fx + w.fx) * w.nx + (w.load_fy + w.fy) * w.ny) / (w.mass + glued_mass(w));
     w.vx -= h * fnorm * w.nx;
     w.vy -= h * fnorm * w.ny;
@@ -157,7 +158,7 @@ void Simulation::index_pair_masses() {
 void Simulation::count_glued_partners() {
   for (Wall& w : walls) w.glued_partners = 0;
   // only a servo's stiffness bound uses the count: a scene without a glued servo wall pays nothing
-  if (std::none_of(walls.begin(), walls.end(), [](const Wall& w) { return w.motion == WallMotion::servo && !w.glued_ids.empty(); }))
+  if (std::none_of(walls.begin(), walls.end(), [](const Wall& w) { return motion_law(w.motion).holds_target && !w.glued_ids.empty(); }))
     return;
   const std::size_t n = discs.size();
   std::vector<std::int32_t> wall_of(n, -1);  // the wall a disc is glued to

@@ -1,7 +1,7 @@
 // Disc-wall contacts, wall motion and the work the walls do.
 #include <cmath>
 
-#include "boundaries/servo.hpp"
+#include "boundaries/wall_motion_law.hpp"
 #include "sim/simulation.hpp"
 
 namespace dem2d {
@@ -113,7 +113,7 @@ void Simulation::add_glued_forces_and_wall_work() {
     // only the prescribed tangential part counts.
     const double fx = 0.5 * (wall_fx_prev_[w] + wl.fx), fy = 0.5 * (wall_fy_prev_[w] + wl.fy);
     const double vx = wall_vx_drift_[w], vy = wall_vy_drift_[w];
-    if (wl.motion == WallMotion::load) {
+    if (motion_law(wl.motion).force_driven) {
       const double vt = -vx * wl.ny + vy * wl.nx;
       ledger.external -= (-fx * wl.ny + fy * wl.nx) * vt * dt;
     } else {
@@ -193,21 +193,16 @@ void Simulation::move_walls() {
   const double dt = settings.dt;
   for (std::size_t w = 0; w < walls.size(); ++w) {
     Wall& wl = walls[w];
-    if (wl.motion == WallMotion::load) {
-      // Free along the normal under its load and the discs' force; tangential velocity prescribed.
-      const double fnorm = (wl.load_fx + wl.fx) * wl.nx + (wl.load_fy + wl.fy) * wl.ny;
-      const double vn = wl.vx * wl.nx + wl.vy * wl.ny + fnorm / (wl.mass + glued_mass(wl)) * dt;
+    const WallMotionLaw& law = motion_law(wl.motion);
+    if (law.free_normal) {
+      // the law sets the normal speed (boundaries/*_motion.cpp); the tangential one is prescribed. A
+      // force-driven wall's load does the external work; any other wall's work is counted from the
+      // discs' force (add_glued_forces_and_wall_work)
+      const double vn = law.next_normal_speed(wl, dt, law.force_driven ? wl.mass + glued_mass(wl) : 0.0);
       const double vt = -wl.vx * wl.ny + wl.vy * wl.nx;
       wl.vx = vn * wl.nx - vt * wl.ny;
       wl.vy = vn * wl.ny + vt * wl.nx;
-      ledger.external += (wl.load_fx * wl.vx + wl.load_fy * wl.vy) * dt;  // exact for a constant load
-    } else if (wl.motion == WallMotion::servo) {
-      // prescribed motion whose normal part the controller sets; its work is counted like any
-      // prescribed wall's, from the discs' force (add_glued_forces_and_wall_work)
-      const double vn = servo_normal_speed(wl, dt);
-      const double vt = -wl.vx * wl.ny + wl.vy * wl.nx;
-      wl.vx = vn * wl.nx - vt * wl.ny;
-      wl.vy = vn * wl.ny + vt * wl.nx;
+      if (law.force_driven) ledger.external += (wl.load_fx * wl.vx + wl.load_fy * wl.vy) * dt;  // exact for a constant load
     }
     wl.ox += wl.vx * dt;
     wl.oy += wl.vy * dt;
