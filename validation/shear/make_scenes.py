@@ -266,7 +266,9 @@ def dense_scene(profile, p, grain, name=None, loose_case=None):
     return name, text
 
 
-def shear_scene(profile, p, grain, state, bc, damage, velocity=None, suffix="", W0=None, name=None, prep_case=None):
+def shear_scene(profile, p, grain, state, bc, damage, velocity=None, suffix="", W0=None, name=None, prep_case=None, dt_fraction=None):
+    """A shear run; dt_fraction (default COMMON["shear_dt_fraction"]) lets a derived campaign keep the
+    step it ran at."""
     v = velocity or COMMON["shear_velocity_m_s"]
     name = name or f"{grain}_{state}_{bc}_{damage}{suffix}"
     disp = p["shear_displacement_m"]
@@ -277,7 +279,7 @@ def shear_scene(profile, p, grain, state, bc, damage, velocity=None, suffix="", 
                "variant": suffix.lstrip("_"), "W0_J_m3": (W0 or PAPER["W0_J_m3"]) if damage == "damage" else None,
                "preparation": prep}
     text = header(profile, name, what, factors)
-    text += blocks_common(p, name, what, disp / v, PAPER["friction"], COMMON["shear_dt_fraction"])
+    text += blocks_common(p, name, what, disp / v, PAPER["friction"], dt_fraction or COMMON["shear_dt_fraction"])
     text += discs_file(profile, prep, grain != "Single", SHEAR_DISCS_FILE_KEYS)
     text += floor_block(p, v)
     text += """

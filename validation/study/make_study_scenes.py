@@ -70,6 +70,11 @@ def dense_damage(grain):
     return [(grain, "dense", b, "damage") for b in BCS]
 
 
+# The study's shear step, dt / dt_crit: the one it ran at (reports/study/provenance.csv). Pinned, so a
+# later change of the shear scenes' default step (make_scenes.COMMON) leaves the study's scenes and
+# their recorded hashes as they were run.
+STUDY_DT_FRACTION = 0.1
+
 DESIGNS = {
     "study": {
         "campaign": "study", "width_m": 0.0072, "shear_displacement_m": ms.PAPER["shear_displacement_m"], "seeds": [1001, 1002, 1003],
@@ -208,7 +213,7 @@ def generate(design_name):
                 what = f"{grain} dense preparation, seed {seed}"
             else:
                 _, text = ms.shear_scene(campaign, p, grain, role[1], role[2], role[3], name=name, prep_case=prep(role[1]),
-                                         W0=f["W0_J_m3"] if role[-1] == "damage" else None)
+                                         W0=f["W0_J_m3"] if role[-1] == "damage" else None, dt_fraction=STUDY_DT_FRACTION)
                 what = f"{'_'.join(role)}, seed {seed}"
             out[name] = retitle(text, campaign, what + "; configurations " + ", ".join(c for c, _ in configs), meta,
                                 reading(f, p["width_m"]))
@@ -273,7 +278,7 @@ def estimate(design_name, dem2d, costs_path):
         if kind == "preparation":
             cpu = r["prep_cpu_s"] * discs / r["discs"] * r["dt_crit"] / dt_crit
         else:
-            steps = math.ceil(design["shear_displacement_m"] / ms.COMMON["shear_velocity_m_s"] / (ms.COMMON["shear_dt_fraction"] * dt_crit))
+            steps = math.ceil(design["shear_displacement_m"] / ms.COMMON["shear_velocity_m_s"] / (STUDY_DT_FRACTION * dt_crit))
             cpu = r["per_particle_step"] * discs * steps
         rows.append((name, list(meta["configuration"])[0], kind, discs, cpu))
     return rates, rows

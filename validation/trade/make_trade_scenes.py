@@ -182,10 +182,11 @@ def case_name(design, family, knobs, seed):
 def shear_text(design, family, knobs, seed, name, member_of):
     p = profile_for(knobs["grains"], design.base)
     bc, damage = ("cv", "damage") if family == "cv" else ("cs", "nodamage")
-    _, text = ms.shear_scene("quick", p, GRAIN, "dense", bc, damage, velocity_m_s(knobs["velocity"]))
+    # the centre's step, pinned (not make_scenes' default): the settings are swapped in below
+    _, text = ms.shear_scene("quick", p, GRAIN, "dense", bc, damage, velocity_m_s(knobs["velocity"]), dt_fraction=design.centre["dt"])
     text = point_at_prep(text, design, knobs["grains"], seed, "dense", f"{GRAIN}_dense")
     text = swap(text, f'name = "{GRAIN}_dense_{bc}_{damage}"', f'name = "{name}"')
-    old_dt = f"dt_fraction = {ms.COMMON['shear_dt_fraction']}\n"
+    old_dt = f"dt_fraction = {design.centre['dt']}\n"
     short = design.short_dt_crit.get(family)
     if short:
         n = round(short / knobs["dt"])
@@ -250,7 +251,7 @@ def estimated_cpu_s(design=STUDY, table=None):
     table = table or wcosts.load()
     quick = lambda case: wcosts.cost(table, "quick", case)["cpu_s"]  # noqa: E731
     q = ms.PROFILES["quick"]
-    steps_quick = q["shear_displacement_m"] / ms.COMMON["shear_velocity_m_s"] / (ms.COMMON["shear_dt_fraction"] * DT_CRIT_S)
+    steps_quick = q["shear_displacement_m"] / ms.COMMON["shear_velocity_m_s"] / (ms.COMMON["shear_dt_fraction"] * DT_CRIT_S)  # the quick campaign's cost basis
     out = {}
     for seed in design.seeds:
         for n in sorted({design.centre["grains"], *design.knobs.get("grains", [])}):
