@@ -2,6 +2,7 @@
 on synthetic data with known answers. Standard library only."""
 import json
 import math
+import random
 import re
 import statistics
 import subprocess
@@ -142,6 +143,27 @@ class Student(unittest.TestCase):
         self.assertEqual(ts.verdict(0.0, 0.0, 0.0), "indistinguishable")
         self.assertIsNone(ts.verdict(math.nan, math.nan, 1.0))
 
+    def test_trend_shift_by_hand_and_its_coverage(self):
+        # two seeds with their own levels, an exact line of slope 2: shift 2 (0.2 - 0.02), zero width
+        pts = [(k, x, 5.0 * k + 2.0 * x) for k in (0, 1) for x in (0.02, 0.1, 0.2)]
+        shift, lo, hi, df = ts.trend_shift(pts, 0.02, 0.2)
+        self.assertAlmostEqual(shift, 2.0 * 0.18, places=12)
+        self.assertAlmostEqual(hi - lo, 0.0, places=12)
+        self.assertEqual(df, 6 - 2 - 1)
+        # a seed with one setting only carries no slope; too few points give no interval
+        self.assertEqual(ts.trend_shift(pts + [(9, 0.1, 100.0)], 0.02, 0.2)[3], 3)
+        self.assertTrue(math.isnan(ts.trend_shift([(0, 0.02, 1.0), (0, 0.2, 2.0)], 0.02, 0.2)[1]))
+        # seed levels far larger than the noise do not widen it; the 95 % interval covers the truth
+        # about 95 % of the time (400 synthetic ensembles of 10 seeds x 4 steps, noise sd 0.5)
+        rng, covered = random.Random(1), 0
+        for _ in range(400):
+            pts = [(k, x, a + 2.0 * x + rng.gauss(0, 0.5)) for k, a in enumerate(rng.gauss(0, 30) for _ in range(10))
+                   for x in (0.02, 0.05, 0.1, 0.2)]
+            lo, hi = ts.trend_shift(pts, 0.02, 0.2)[1:3]
+            covered += lo <= 0.36 <= hi
+        self.assertGreater(covered / 400, 0.92)
+        self.assertLess(covered / 400, 0.98)
+
     def test_loglog_slope(self):
         self.assertAlmostEqual(ts.loglog_slope([0.1, 0.2, 0.4], [3e-4, 1.2e-3, 4.8e-3]), 2.0)
 
@@ -193,6 +215,17 @@ class Ensembles(unittest.TestCase):
         self.assertEqual(len(lines), 1 + len(rows))
         self.assertTrue(lines[1].startswith("cs.dt,0.02,5,peak,"))
 
+    def test_trend_rows_for_paired_numeric_knobs_only(self):
+        rows = te.ensembles(self.cases())
+        trend = {r.setting: r for r in rows if r.knob == "cs.dt.trend"}
+        self.assertEqual(sorted(trend), [0.1, 0.4])
+        self.assertFalse(any(r.knob == "cs.grains.trend" for r in rows))   # other samples: no blocking by seed
+        # up to 0.1 the data hold no trend (noise 1e-3 x z x dt): indistinguishable
+        self.assertEqual(trend[0.1].verdict, "indistinguishable")
+        # the bias 0.2 at 0.4, seen through the pooled line over 0.02, 0.1, 0.4
+        self.assertEqual(trend[0.4].verdict, "biased")
+        self.assertGreater(trend[0.4].shift, 0.1)
+
     def test_a_blown_up_seed_leaves_the_setting_incomplete(self):
         cases = self.cases()
         cases["cs_dt0.1_s0"].completed = False
@@ -226,6 +259,16 @@ class Presets(unittest.TestCase):
         self.assertEqual(tp.derive(self.rows([I, B, I, I, I, I]), self.steps)[0], {"reference": 0.02, "balanced": 0.02, "fast": 0.02})
         derived = tp.derive(self.rows([I] * 6), self.steps)[0]
         self.assertEqual(derived, {"reference": 0.02, "balanced": 0.1, "fast": 0.4})  # sqrt(0.008) = 0.089
+
+    def test_an_inconclusive_pair_is_free_only_with_an_indistinguishable_trend(self):
+        I, B, N = "indistinguishable", "biased", "inconclusive"
+        rows = self.rows([I, I, N, I, I, I], [I] * 6)
+        self.assertEqual(tp.derive(rows, self.steps)[0]["fast"], 0.05)   # no trend row: stops
+        with_trend = rows + [row("cs.dt.trend", 0.1, I)]
+        self.assertEqual(tp.derive(with_trend, self.steps)[0]["fast"], 0.4)
+        self.assertEqual(tp.derive(rows + [row("cs.dt.trend", 0.1, N)], self.steps)[0]["fast"], 0.05)
+        biased = self.rows([I, I, B, I, I, I], [I] * 6) + [row("cs.dt.trend", 0.1, I)]
+        self.assertEqual(tp.derive(biased, self.steps)[0]["fast"], 0.05)   # a biased pair is never free
 
     def test_an_incomplete_step_is_not_free(self):
         rows = self.rows(["indistinguishable"] * 6)

@@ -114,7 +114,31 @@ def ensembles(cases):
                 spread = ts.seed_spread(r.values())
                 rows.append(Row(f"{family}.{knob}", setting, ref_setting, n, m, mean, lo, hi, shift, slo, shi, spread,
                                 paired, ts.verdict(slo, shi, spread), cost, len(done) == len(runs)))
+        rows += trend_rows(family, knob, ref_setting, by_setting, rows)
     return rows
+
+
+def trend_rows(family, knob, ref_setting, by_setting, rows):
+    """Knob `<family>.<knob>.trend`: for each numeric setting beyond the reference and each macroscopic
+    measure, the shift that the trend over every setting from the reference to it predicts, pooled
+    and blocked by seed (trade_stats.trend_shift), with its verdict. Only for paired knobs (the seeds
+    of every setting start from the same samples); the grain count makes new samples and has none."""
+    if not isinstance(ref_setting, (int, float)) or isinstance(ref_setting, bool):
+        return []
+    out = []
+    mine = [r for r in rows if r.knob == f"{family}.{knob}" and r.kind == "macroscopic" and r.setting != ref_setting]
+    for r in mine:
+        if not r.paired or not isinstance(r.setting, (int, float)):
+            continue
+        lo_x, hi_x = sorted((ref_setting, r.setting))
+        points = [(seed, setting, c.obs[r.measure]) for setting, runs in by_setting.items()
+                  if isinstance(setting, (int, float)) and lo_x <= setting <= hi_x
+                  for seed, c in runs.items() if c.completed and r.measure in c.obs]
+        shift, slo, shi, df = ts.trend_shift(points, ref_setting, r.setting)
+        seeds = len({k for k, _, _ in points})
+        out.append(Row(f"{family}.{knob}.trend", r.setting, ref_setting, seeds, r.measure, r.mean, r.ci_low, r.ci_high,
+                       shift, slo, shi, r.spread, True, ts.verdict(slo, shi, r.spread), r.cost_s, r.complete))
+    return out
 
 
 def incomplete(cases):

@@ -10,8 +10,10 @@
              sqrt(reference x fast) (the smaller on a tie): half the saving of fast in log cost, with
              twice its margin in the step
 
-A step that is "inconclusive" (the interval contains zero but is too wide for the seed spread) is
-not shown to be free, so it ends the search as "biased" does. Standard library only.
+A measure whose paired shift is "inconclusive" (the interval contains zero but is too wide for the
+seed spread: on a chaotic measure ten seeds give a paired half-width of about one seed spread) is free
+only when the trend pooled over the steps from the reference to this one (trade_ensembles.trend_rows,
+trade_stats.trend_shift) is indistinguishable; "biased" ends the search. Standard library only.
 """
 
 import math
@@ -31,10 +33,27 @@ PRESET_KNOBS = ["cs.dt", "cv.dt"]
 HEADER = REPO / "solver" / "scene" / "step_presets.hpp"
 
 
+def trend_of(rows, row):
+    """The trend row (knob <knob>.trend) of the same step and measure, or None."""
+    return next((t for t in rows if t.knob == row.knob + ".trend" and t.setting == row.setting and t.measure == row.measure), None)
+
+
+def measure_free(rows, row):
+    """A macroscopic measure is free at a step when its paired shift is indistinguishable, or when the
+    paired interval contains zero but is too wide to tell (inconclusive: chaos, ten seeds) and the
+    trend pooled over every step from the reference to this one is indistinguishable."""
+    if row.verdict == "indistinguishable":
+        return True
+    trend = trend_of(rows, row)
+    return row.verdict == "inconclusive" and trend is not None and trend.verdict == "indistinguishable"
+
+
 def free(rows, step, knobs=PRESET_KNOBS):
-    """(free, reasons): whether every macroscopic row of the step is indistinguishable and complete."""
+    """(free, reasons): whether every macroscopic measure of the step is free (measure_free) and complete."""
     mine = [r for r in rows if r.knob in knobs and r.setting == step and r.kind == "macroscopic"]
-    reasons = [f"{r.knob} {r.measure}: {r.verdict or 'no interval'}" for r in mine if r.verdict != "indistinguishable"]
+    reasons = [f"{r.knob} {r.measure}: {r.verdict or 'no interval'}"
+               + (f", trend {trend_of(rows, r).verdict or 'no interval'}" if trend_of(rows, r) else "")
+               for r in mine if not measure_free(rows, r)]
     reasons += sorted({f"{r.knob}: not every seed completed" for r in mine if not r.complete})
     missing = [k for k in knobs if not any(r.knob == k for r in mine)]
     reasons += [f"{k}: no result" for k in missing]

@@ -161,7 +161,12 @@ def section_text(cases, rows, derived, why, solver, runs, report, scenes, knobs)
         f"interval; the seed spread = the standard deviation over the seeds of the reference setting. Verdict: indistinguishable when the "
         f"shift interval contains 0 and its half-width is at most {ts.FRACTION} x the seed spread (a bias of half the spread makes one run's "
         "error at most 12 % larger than the sample-to-sample spread); biased when it excludes 0; inconclusive when it contains 0 but is "
-        "wider (not shown to be free; the presets treat it as biased). Data: trade/ensembles.csv beside this report.",
+        "wider: ten seeds cannot tell. On a chaotic measure the pairs decorrelate and the paired half-width is about one seed spread, "
+        "so a step can only be shown free through the trend: the rows <family>.<knob>.trend give, for each numeric paired knob, the shift "
+        "that a straight line in the setting, fitted to every run from the reference to that setting and blocked by seed, predicts at it "
+        "(trade_stats.trend_shift: all those runs at once, so its interval is narrower), with the same verdict rule. A preset step must be "
+        "indistinguishable by its pairs, or inconclusive by its pairs and indistinguishable by the trend; biased by its pairs it is never free. "
+        "Data: trade/ensembles.csv beside this report.",
         f"Campaign CPU time, measured (the runs' provenance.json, all segments, {n} cases with a result): {cpu:.0f} s CPU "
         f"({cpu / 3600:.2f} CPU-hours), {wall:.0f} s summed wall time.",
     ]
@@ -181,7 +186,8 @@ def section_text(cases, rows, derived, why, solver, runs, report, scenes, knobs)
                 + ("\nThe analytic integrator cases of this report: " + "; ".join(analytic) if analytic else ""))
     text.append("Presets derived from the ensembles (validation/trade/trade_presets.py: reference = the smallest step; fast = the largest step "
                 "such that it and every smaller step completed on every seed and are indistinguishable from the reference in every macroscopic "
-                f"measure of {', '.join(knobs)}; balanced = the step nearest the geometric middle):\n"
+                f"measure of {', '.join(knobs)} (the paired shift, or, where ten seeds' pairs are too wide to tell, the trend pooled over the "
+                "steps from the reference to it, knob <family>.dt.trend); balanced = the step nearest the geometric middle):\n"
                 + "\n".join(f"- {line}" for line in tp.table(derived, rows, knobs))
                 + "".join(f"\n- {s} is not free: " + "; ".join(r) for s, r in why.items()))
     now, saved = tp.paper_saving(derived["fast"])

@@ -103,6 +103,44 @@ def welch_shift(values, reference, level=LEVEL):
     return shift, shift - h, shift + h, min(len(x), len(r))
 
 
+def trend_shift(points, reference, target, level=LEVEL):
+    """(shift, low, high, df) at the setting `target` predicted by the trend of a measure in a numeric
+    knob, pooled over every setting from `reference` to `target` and blocked by seed:
+
+        y_kj = a_k + b x_j + e_kj     (seed k, setting x_j; a_k: the seed's own level)
+
+    b by least squares within seeds (each seed centred on its own mean), s^2 = SSE / (N - K - 1)
+    (N points, K seeds with at least two settings), shift = b (target - reference), interval
+    +- t(0.975, N - K - 1) s / sqrt(Sxx) |target - reference| (a regression slope's interval; Draper
+    and Smith, Applied Regression Analysis, ch. 1). points: [(seed, x, y)] of the settings in
+    [reference, target]. The ensemble of one setting gives an interval of about +- sd(d) t / sqrt(n);
+    the trend uses all settings at once, so on chaotic measures it resolves shifts the single
+    setting's pairs cannot. Assumes the shift grows linearly in x over [reference, target]."""
+    by_seed = {}
+    for k, x, y in points:
+        by_seed.setdefault(k, []).append((x, y))
+    groups = [v for v in by_seed.values() if len({x for x, _ in v}) >= 2]
+    n = sum(len(v) for v in groups)
+    df = n - len(groups) - 1
+    if df < 1:
+        return math.nan, math.nan, math.nan, max(df, 0)
+    sxx = sxy = 0.0
+    centred = []
+    for v in groups:
+        mx, my = statistics.fmean(x for x, _ in v), statistics.fmean(y for _, y in v)
+        centred += [(x - mx, y - my) for x, y in v]
+    sxx = sum(dx * dx for dx, _ in centred)
+    sxy = sum(dx * dy for dx, dy in centred)
+    if sxx == 0:
+        return math.nan, math.nan, math.nan, df
+    b = sxy / sxx
+    sse = sum((dy - b * dx) ** 2 for dx, dy in centred)
+    lever = abs(target - reference)
+    shift = b * (target - reference)
+    h = t_critical(df, level) * math.sqrt(sse / df / sxx) * lever
+    return shift, shift - h, shift + h, df
+
+
 def seed_spread(reference_values):
     """Standard deviation over the seeds of the reference setting (nan below two seeds)."""
     v = list(reference_values)
