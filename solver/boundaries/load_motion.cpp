@@ -8,9 +8,7 @@ namespace dem2d {
 
 namespace {
 void read_load(TomlTable& t, Wall& w) {
-  const auto f = t.pair("load_N");
-  w.load_fx = f[0];
-  w.load_fy = f[1];
+  read_load_force(t, w);
   w.mass = t.number("mass_kg", Range::positive());
 }
 

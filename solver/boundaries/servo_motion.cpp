@@ -8,9 +8,7 @@ namespace dem2d {
 
 namespace {
 void read_servo(TomlTable& t, Wall& w) {
-  const auto f = t.pair("load_N");
-  w.load_fx = f[0];
-  w.load_fy = f[1];
+  read_load_force(t, w);
   if (!(w.load_fx * w.nx + w.load_fy * w.ny > 0))
     t.refuse("load_N", "the servo's target force must press towards the discs (along the wall's normal)");
   w.servo_gain = t.number("servo_gain", 0.1, Range{0, 1, true, true});

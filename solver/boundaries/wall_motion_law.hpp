@@ -29,6 +29,13 @@ struct WallMotionLaw {
   double (*next_normal_speed)(const Wall& w, double dt, double moving_mass);
 };
 
+// load_N: the external force of a load law, or the target of a servo, N
+inline void read_load_force(TomlTable& t, Wall& w) {
+  const auto f = t.pair("load_N");
+  w.load_fx = f[0];
+  w.load_fy = f[1];
+}
+
 const std::vector<WallMotionLaw>& wall_motion_laws();
 inline const WallMotionLaw& motion_law(WallMotion m) { return wall_motion_laws()[static_cast<std::size_t>(m)]; }
 
