@@ -223,7 +223,9 @@ def main():
     for knob, folder in knob_folders.items():
         ref = next(r.reference for r in rows if r.knob == knob)
         ck.figure(f"trade.{knob}", "shift_vs_cost", f"Shift with interval vs cost: {knob}",
-                  f"Paired shift of the ensemble mean of each macroscopic measure against {knob} = {ref}, with its {ts.LEVEL:.0%} "
+                  ("The trend shift (a line in the setting fitted to every run from the reference to the setting, blocked by seed) "
+                   if knob.endswith(".trend") else "Paired shift ")
+                  + f"of the ensemble mean of each macroscopic measure against {knob.removesuffix('.trend')} = {ref}, with its {ts.LEVEL:.0%} "
                   f"interval, over the seed spread (the standard deviation over the seeds of {ref}), vs the mean CPU time of a run; "
                   f"labels: the setting. Shaded: +-{ts.FRACTION} seed spread: a setting is indistinguishable when its interval contains 0 and "
                   "is no longer than the band is tall (biased when it excludes 0); dotted: one seed spread.",
