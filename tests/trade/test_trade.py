@@ -220,11 +220,19 @@ class Ensembles(unittest.TestCase):
         trend = {r.setting: r for r in rows if r.knob == "cs.dt.trend"}
         self.assertEqual(sorted(trend), [0.1, 0.4])
         self.assertFalse(any(r.knob == "cs.grains.trend" for r in rows))   # other samples: no blocking by seed
-        # up to 0.1 the data hold no trend (noise 1e-3 x z x dt): indistinguishable
-        self.assertEqual(trend[0.1].verdict, "indistinguishable")
-        # the bias 0.2 at 0.4, seen through the pooled line over 0.02, 0.1, 0.4
+        # one line through all steps: the bias 0.2 at 0.4 leans it, so 0.1 looks biased too (conservative:
+        # the line never hides a bias at a smaller step than the one that has it)
         self.assertEqual(trend[0.4].verdict, "biased")
         self.assertGreater(trend[0.4].shift, 0.1)
+        self.assertEqual(trend[0.1].verdict, "biased")
+        self.assertLess(trend[0.1].shift, trend[0.4].shift)
+        # without that bias, no trend: indistinguishable at both
+        flat = self.cases()
+        for c in flat.values():
+            if c.knobs.get("dt") == 0.4:
+                c.obs["peak"] -= 0.2
+        trend = {r.setting: r for r in te.ensembles(flat) if r.knob == "cs.dt.trend"}
+        self.assertEqual((trend[0.1].verdict, trend[0.4].verdict), ("indistinguishable", "indistinguishable"))
 
     def test_a_blown_up_seed_leaves_the_setting_incomplete(self):
         cases = self.cases()
@@ -241,24 +249,33 @@ def row(knob, setting, verdict, measure="peak", complete=True):
 class Presets(unittest.TestCase):
     steps = [0.02, 0.05, 0.1, 0.2, 0.3, 0.4]
 
-    def rows(self, verdicts, cv_verdicts=None):
+    def rows(self, verdicts, cv_verdicts=None, audit=None):
+        """audit: per step, the upper bound of the energy residual's mean in both families (1e-4: within)."""
         out = []
-        for s, v in zip(self.steps, verdicts):
-            out += [row("cs.dt", s, v), row("cs.dt", s, "biased", measure="energy_residual")]  # deterministic: ignored
-        for s, v in zip(self.steps, cv_verdicts or verdicts):
-            out.append(row("cv.dt", s, v, measure="B"))
+        for s, v, a in zip(self.steps, verdicts, audit or [1e-4] * 6):
+            e = row("cs.dt", s, "biased", measure="energy_residual")  # deterministic: not a macroscopic verdict
+            e.ci_high = a
+            out += [row("cs.dt", s, v), e]
+        for s, v, a in zip(self.steps, cv_verdicts or verdicts, audit or [1e-4] * 6):
+            e = row("cv.dt", s, "biased", measure="energy_residual")
+            e.ci_high = a
+            out += [row("cv.dt", s, v, measure="B"), e]
         return out
 
     def test_fast_is_the_largest_free_step_before_the_first_that_is_not(self):
         I, B, N = "indistinguishable", "biased", "inconclusive"
         derived, why = tp.derive(self.rows([I, I, I, I, B, I]), self.steps)
-        self.assertEqual(derived, {"reference": 0.02, "balanced": 0.05, "fast": 0.2})  # sqrt(0.02 x 0.2) = 0.063
+        self.assertEqual(derived, {"reference": 0.02, "balanced": 0.2, "fast": 0.2})  # the audit within everywhere
         self.assertIn(0.3, why)
+        # balanced: the largest free step whose audit stays within 1e-3 in every family
+        audit = [1e-5, 1e-4, 5e-4, 1.2e-3, 2e-3, 4e-3]
+        self.assertEqual(tp.derive(self.rows([I] * 6, audit=audit), self.steps)[0], {"reference": 0.02, "balanced": 0.1, "fast": 0.4})
+        self.assertEqual(tp.derive(self.rows([I] * 6, audit=[2e-3] * 6), self.steps)[0]["balanced"], 0.02)
         self.assertEqual(tp.derive(self.rows([I, I, N, I, I, I]), self.steps)[0]["fast"], 0.05)  # inconclusive stops it
         self.assertEqual(tp.derive(self.rows([I] * 6, [I, I, I, B, I, I]), self.steps)[0]["fast"], 0.1)  # every family counts
         self.assertEqual(tp.derive(self.rows([I, B, I, I, I, I]), self.steps)[0], {"reference": 0.02, "balanced": 0.02, "fast": 0.02})
         derived = tp.derive(self.rows([I] * 6), self.steps)[0]
-        self.assertEqual(derived, {"reference": 0.02, "balanced": 0.1, "fast": 0.4})  # sqrt(0.008) = 0.089
+        self.assertEqual(derived, {"reference": 0.02, "balanced": 0.4, "fast": 0.4})
 
     def test_an_inconclusive_pair_is_free_only_with_an_indistinguishable_trend(self):
         I, B, N = "indistinguishable", "biased", "inconclusive"
@@ -267,8 +284,16 @@ class Presets(unittest.TestCase):
         with_trend = rows + [row("cs.dt.trend", 0.1, I)]
         self.assertEqual(tp.derive(with_trend, self.steps)[0]["fast"], 0.4)
         self.assertEqual(tp.derive(rows + [row("cs.dt.trend", 0.1, N)], self.steps)[0]["fast"], 0.05)
-        biased = self.rows([I, I, B, I, I, I], [I] * 6) + [row("cs.dt.trend", 0.1, I)]
-        self.assertEqual(tp.derive(biased, self.steps)[0]["fast"], 0.05)   # a biased pair is never free
+        # pairs that show a bias (p below 5 % / measures) are never free, whatever the trend
+        shown = self.rows([I] * 6, [I] * 6)
+        shown[2 * 2] = te.Row("cs.dt", 0.1, 0.02, 10, "peak", 1.0, 0.9, 1.1, 0.05, 0.04, 0.06, 0.1, True, B, 10.0, True)
+        self.assertEqual(tp.derive(shown + [row("cs.dt.trend", 0.1, I)], self.steps)[0]["fast"], 0.05)
+        # a chance "biased" that Bonferroni over the step's two measures does not confirm (p ~ 0.04) is
+        # not a bias shown: the trend decides
+        chance = self.rows([I] * 6, [I] * 6)
+        chance[2 * 2] = te.Row("cs.dt", 0.1, 0.02, 10, "peak", 1.0, 0.9, 1.1, 0.05, 0.002, 0.098, 0.1, True, B, 10.0, True)
+        self.assertEqual(tp.derive(chance + [row("cs.dt.trend", 0.1, I)], self.steps)[0]["fast"], 0.4)
+        self.assertEqual(tp.derive(chance, self.steps)[0]["fast"], 0.05)
 
     def test_an_incomplete_step_is_not_free(self):
         rows = self.rows(["indistinguishable"] * 6)

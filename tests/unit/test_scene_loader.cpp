@@ -199,9 +199,9 @@ BOOST_AUTO_TEST_CASE(base_scene_loads_with_the_documented_defaults) {
 
 // [time] preset names a dt_fraction (scene/step_presets.hpp); each gives the same step as that fraction
 BOOST_AUTO_TEST_CASE(time_preset_gives_its_dt_fraction) {
-  const Scene explicit_step = load_scene(write("fraction.toml", replace(kBase, "dt_fraction = 0.1\n", "dt_fraction = 0.05\n")));
+  const Scene explicit_step = load_scene(write("fraction.toml", replace(kBase, "dt_fraction = 0.1\n", "dt_fraction = 0.02\n")));
   const Scene preset = load_scene(write("preset.toml", replace(kBase, "dt_fraction = 0.1\n", "preset = \"reference\"\n")));
-  BOOST_TEST(preset.dt_fraction == 0.05);
+  BOOST_TEST(preset.dt_fraction == 0.02);
   BOOST_TEST(preset.settings.dt == explicit_step.settings.dt);
   for (const StepPreset& p : kStepPresets) {
     const Scene s = load_scene(write("each.toml", replace(kBase, "dt_fraction = 0.1\n", std::string("preset = \"") + p.name + "\"\n")));

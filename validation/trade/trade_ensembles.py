@@ -120,9 +120,12 @@ def ensembles(cases):
 
 def trend_rows(family, knob, ref_setting, by_setting, rows):
     """Knob `<family>.<knob>.trend`: for each numeric setting beyond the reference and each macroscopic
-    measure, the shift that the trend over every setting from the reference to it predicts, pooled
-    and blocked by seed (trade_stats.trend_shift), with its verdict. Only for paired knobs (the seeds
-    of every setting start from the same samples); the grain count makes new samples and has none."""
+    measure, the shift at that setting predicted by one straight line in the setting fitted to every
+    run of every numeric setting of the knob, blocked by seed (trade_stats.trend_shift), with its
+    verdict. The line assumes the shift grows linearly in the setting (a consistent integrator's
+    leading error term); the pairs of each setting (the knob's own rows) catch a bias the line misses.
+    Only for paired knobs (the seeds of every setting start from the same samples); the grain count
+    makes new samples and has none."""
     if not isinstance(ref_setting, (int, float)) or isinstance(ref_setting, bool):
         return []
     out = []
@@ -130,9 +133,7 @@ def trend_rows(family, knob, ref_setting, by_setting, rows):
     for r in mine:
         if not r.paired or not isinstance(r.setting, (int, float)):
             continue
-        lo_x, hi_x = sorted((ref_setting, r.setting))
-        points = [(seed, setting, c.obs[r.measure]) for setting, runs in by_setting.items()
-                  if isinstance(setting, (int, float)) and lo_x <= setting <= hi_x
+        points = [(seed, setting, c.obs[r.measure]) for setting, runs in by_setting.items() if isinstance(setting, (int, float))
                   for seed, c in runs.items() if c.completed and r.measure in c.obs]
         shift, slo, shi, df = ts.trend_shift(points, ref_setting, r.setting)
         seeds = len({k for k, _, _ in points})

@@ -6,14 +6,19 @@
              on every seed and are "indistinguishable" (trade_stats.verdict) from the reference in
              every macroscopic measure of every family the step is studied on (PRESET_KNOBS:
              constant stress without damage, constant volume with damage); the reference when none is
-  balanced   of the steps from the reference to fast, the one nearest the geometric middle
-             sqrt(reference x fast) (the smaller on a tie): half the saving of fast in log cost, with
-             twice its margin in the step
+  balanced   the largest step from the reference to fast at which the energy audit also stays within
+             the shear campaigns' tolerance in every family (audit_within): free in every macroscopic
+             measure AND in the audit, the step the campaigns may use; fast trades the audit's
+             precision (its residual is reported beside it)
 
-A measure whose paired shift is "inconclusive" (the interval contains zero but is too wide for the
-seed spread: on a chaotic measure ten seeds give a paired half-width of about one seed spread) is free
-only when the trend pooled over the steps from the reference to this one (trade_ensembles.trend_rows,
-trade_stats.trend_shift) is indistinguishable; "biased" ends the search. Standard library only.
+A measure is free at a step when the step's pairs show no bias (the paired t test at ALPHA divided
+by the step's number of macroscopic measures, Bonferroni: a chance "biased" among nine 95 % intervals
+is expected in a third of the ensembles of a step without bias, and would end the search) and either
+the paired shift or the trend over all steps is indistinguishable. On a chaotic measure ten seeds give
+a paired half-width of about one seed spread, so it is the trend (trade_ensembles.trend_rows: one line
+in the step through every run, blocked by seed; trade_stats.trend_shift) that can show such a measure
+free. Claiming "free" needs every measure to pass (an intersection of tests, each at 95 %: no
+correction). The search ends at the first step that is not free. Standard library only.
 """
 
 import math
@@ -28,8 +33,13 @@ sys.path.insert(0, str(REPO / "workflow"))
 import costs as wcosts  # noqa: E402
 import make_scenes as ms  # noqa: E402
 import make_trade_scenes as mts  # noqa: E402
+import trade_stats as ts  # noqa: E402
 
 PRESET_KNOBS = ["cs.dt", "cv.dt"]
+ALPHA = 1 - ts.LEVEL  # the test level of a bias claim, before the Bonferroni division
+# the shear campaigns' energy-audit check (validation/shear/shear_report.py, check 4): every run's
+# largest |residual| below 1e-3 of the input
+AUDIT_TOLERANCE = 1e-3
 HEADER = REPO / "solver" / "scene" / "step_presets.hpp"
 
 
@@ -38,22 +48,30 @@ def trend_of(rows, row):
     return next((t for t in rows if t.knob == row.knob + ".trend" and t.setting == row.setting and t.measure == row.measure), None)
 
 
-def measure_free(rows, row):
-    """A macroscopic measure is free at a step when its paired shift is indistinguishable, or when the
-    paired interval contains zero but is too wide to tell (inconclusive: chaos, ten seeds) and the
-    trend pooled over every step from the reference to this one is indistinguishable."""
-    if row.verdict == "indistinguishable":
-        return True
+def bias_shown(row, tests):
+    """The step's pairs show a bias in this measure: its paired t test rejects a zero shift at
+    ALPHA / tests (Bonferroni over the step's `tests` macroscopic measures: with nine measures at 5 %
+    each, a step without any bias would show one in about a third of the ensembles)."""
+    p = ts.shift_p_value(row.shift, row.shift_ci_low, row.shift_ci_high, row.seeds)
+    return not math.isnan(p) and p < ALPHA / max(tests, 1)
+
+
+def measure_free(rows, row, tests=1):
+    """A macroscopic measure is free at a step when its pairs show no bias (bias_shown) and either its
+    paired shift or the trend over all steps (trade_ensembles.trend_rows) is indistinguishable."""
+    if bias_shown(row, tests):
+        return False
     trend = trend_of(rows, row)
-    return row.verdict == "inconclusive" and trend is not None and trend.verdict == "indistinguishable"
+    return row.verdict == "indistinguishable" or (trend is not None and trend.verdict == "indistinguishable")
 
 
 def free(rows, step, knobs=PRESET_KNOBS):
     """(free, reasons): whether every macroscopic measure of the step is free (measure_free) and complete."""
     mine = [r for r in rows if r.knob in knobs and r.setting == step and r.kind == "macroscopic"]
-    reasons = [f"{r.knob} {r.measure}: {r.verdict or 'no interval'}"
+    tests = len(mine)
+    reasons = [f"{r.knob} {r.measure}: {'bias shown, ' if bias_shown(r, tests) else ''}pairs {r.verdict or 'no interval'}"
                + (f", trend {trend_of(rows, r).verdict or 'no interval'}" if trend_of(rows, r) else "")
-               for r in mine if not measure_free(rows, r)]
+               for r in mine if not measure_free(rows, r, tests)]
     reasons += sorted({f"{r.knob}: not every seed completed" for r in mine if not r.complete})
     missing = [k for k in knobs if not any(r.knob == k for r in mine)]
     reasons += [f"{k}: no result" for k in missing]
@@ -71,10 +89,16 @@ def derive(rows, steps=None, knobs=PRESET_KNOBS):
             why[s] = reasons
             break
         fast = s
-    middle = math.sqrt(ref * fast)
-    candidates = [s for s in steps if ref <= s <= fast]
-    balanced = min(candidates, key=lambda s: (abs(math.log(s / middle)), s))
+    within = [s for s in steps if ref <= s <= fast and audit_within(rows, s, knobs)]
+    balanced = max(within) if within else ref
     return {"reference": ref, "balanced": balanced, "fast": fast}, why
+
+
+def audit_within(rows, step, knobs=PRESET_KNOBS, tolerance=AUDIT_TOLERANCE):
+    """Every family's energy audit at the step within the shear campaigns' tolerance: the upper end of
+    the 95 % interval of the ensemble mean of the runs' largest |residual| at most `tolerance`."""
+    mine = [r for r in rows if r.knob in knobs and r.setting == step and r.measure == "energy_residual"]
+    return len(mine) == len(knobs) and all(r.ci_high <= tolerance for r in mine)
 
 
 def solver_presets(header=HEADER):

@@ -136,15 +136,25 @@ def analytic_lines(report):
 
 
 def preset_checks(ck, rows, derived, solver, knobs):
+    step = tp.ms.COMMON["shear_dt_fraction"]
+    ck.absolute("presets", "campaign_step", "the shear campaigns' step (make_scenes.COMMON shear_dt_fraction) against the derived balanced preset",
+                step, derived["balanced"], 1e-12, "-", "trade_presets.derive: balanced = the cheapest step the ensembles and the audit allow",
+                "the campaigns use the cheapest step the evidence allows (issue 19)")
     for name, step in derived.items():
         ck.absolute("presets", f"preset_{name}", f"preset \"{name}\": dt_fraction in solver/scene/step_presets.hpp against the one derived from the ensembles",
                     solver.get(name, math.nan), step, 1e-12, "-", "trade_presets.derive (validation/trade/trade_presets.py)",
                     "the presets are derived, not chosen (issue 19)")
         for knob in knobs:
             r = next((r for r in rows if r.knob == knob and r.setting == step and r.measure == "energy_residual"), None)
-            if r:
-                ck.at_most("presets", f"energy_{name}_{knob}", f"preset \"{name}\" (dt {step}), {knob}: ensemble mean of the largest |energy audit residual|",
-                           r.mean, ENERGY_BOUND, "-", "kinetic + elastic + dissipated = initial + external work", "shear-test issue check 4: below 1e-3 of the input")
+            title = f"preset \"{name}\" (dt {step}), {knob}: ensemble mean of the largest |energy audit residual| (upper 95 % bound {r.ci_high:.3g})" if r else ""
+            if r and name == "fast":  # derived from the macroscopic measures alone: it may trade the audit
+                ck.info("presets", f"energy_{name}_{knob}", title, r.mean, "-",
+                        f"fast is free in the macroscopic measures only; the shear campaigns' audit tolerance is {ENERGY_BOUND:g}"
+                        + (" (within)" if r.ci_high <= ENERGY_BOUND else " (above: fast trades the audit's precision)"))
+            elif r:
+                ck.at_most("presets", f"energy_{name}_{knob}", title, r.ci_high, ENERGY_BOUND, "-",
+                           "kinetic + elastic + dissipated = initial + external work",
+                           "shear-test issue check 4: below 1e-3 of the input (balanced is derived to meet it: trade_presets.audit_within)")
 
 
 def section_text(cases, rows, derived, why, solver, runs, report, scenes, knobs):
@@ -187,12 +197,17 @@ def section_text(cases, rows, derived, why, solver, runs, report, scenes, knobs)
     text.append("Presets derived from the ensembles (validation/trade/trade_presets.py: reference = the smallest step; fast = the largest step "
                 "such that it and every smaller step completed on every seed and are indistinguishable from the reference in every macroscopic "
                 f"measure of {', '.join(knobs)} (the paired shift, or, where ten seeds' pairs are too wide to tell, the trend pooled over the "
-                "steps from the reference to it, knob <family>.dt.trend); balanced = the step nearest the geometric middle):\n"
+                "steps, knob <family>.dt.trend, and no bias shown by its pairs at 5 % / measures); balanced = the largest of those steps whose "
+                f"energy audit also stays within {ENERGY_BOUND:g} in every family (upper 95 % bound of the ensemble mean of the runs' largest residual)):\n"
                 + "\n".join(f"- {line}" for line in tp.table(derived, rows, knobs))
                 + "".join(f"\n- {s} is not free: " + "; ".join(r) for s, r in why.items()))
     now, saved = tp.paper_saving(derived["fast"])
-    text[-1] += (f"\n- The paper matrix's shear runs (workflow/costs.json, at dt_fraction {tp.ms.COMMON['shear_dt_fraction']}): {now:.0f} s CPU; "
-                 f"at the derived fast step {derived['fast']} they would take {now - saved:.0f} s ({saved:+.0f} s saved).")
+    step = tp.ms.COMMON['shear_dt_fraction']
+    text[-1] += (f"\n- The shear campaigns (validation/shear/make_scenes.py) run at dt_fraction {step}"
+                 + (" = balanced: the cheapest step free in every macroscopic measure that also keeps the energy audit within the "
+                    "campaigns' own check" if step == derived["balanced"] else f", not the derived balanced step {derived['balanced']}")
+                 + f". The paper matrix's shear runs there (workflow/costs.json): {now:.0f} s CPU; at fast ({derived['fast']}) they would take "
+                 f"{now - saved:.0f} s ({saved:.0f} s less) with the audit above that check under constant volume.")
     diff = tp.disagreement(derived, solver)
     text.append("solver/scene/step_presets.hpp: " + ("agrees with the derivation." if not diff else "disagrees: " + "; ".join(diff)))
     return text

@@ -112,10 +112,10 @@ def trend_shift(points, reference, target, level=LEVEL):
     b by least squares within seeds (each seed centred on its own mean), s^2 = SSE / (N - K - 1)
     (N points, K seeds with at least two settings), shift = b (target - reference), interval
     +- t(0.975, N - K - 1) s / sqrt(Sxx) |target - reference| (a regression slope's interval; Draper
-    and Smith, Applied Regression Analysis, ch. 1). points: [(seed, x, y)] of the settings in
-    [reference, target]. The ensemble of one setting gives an interval of about +- sd(d) t / sqrt(n);
-    the trend uses all settings at once, so on chaotic measures it resolves shifts the single
-    setting's pairs cannot. Assumes the shift grows linearly in x over [reference, target]."""
+    and Smith, Applied Regression Analysis, ch. 1). points: [(seed, x, y)] of the settings the line
+    is fitted to. The ensemble of one setting gives an interval of about +- sd(d) t / sqrt(n); the
+    trend uses all settings at once, so on chaotic measures it resolves shifts the single setting's
+    pairs cannot. Assumes the shift grows linearly in x over the settings fitted."""
     by_seed = {}
     for k, x, y in points:
         by_seed.setdefault(k, []).append((x, y))
@@ -139,6 +139,17 @@ def trend_shift(points, reference, target, level=LEVEL):
     shift = b * (target - reference)
     h = t_critical(df, level) * math.sqrt(sse / df / sxx) * lever
     return shift, shift - h, shift + h, df
+
+
+def shift_p_value(row_shift, low, high, n, level=LEVEL):
+    """Two-sided p-value of a paired shift (t test, n - 1 degrees of freedom) from its interval:
+    se = half-width / t(level, n - 1). nan without an interval; 0 for a non-zero shift of zero width."""
+    if n < 2 or math.isnan(low) or math.isnan(high):
+        return math.nan
+    se = (high - low) / 2 / t_critical(n - 1, level)
+    if se == 0:
+        return 1.0 if row_shift == 0 else 0.0
+    return 2 * (1 - t_cdf(abs(row_shift) / se, n - 1))
 
 
 def seed_spread(reference_values):
