@@ -220,8 +220,9 @@ class Ensembles(unittest.TestCase):
         trend = {r.setting: r for r in rows if r.knob == "cs.dt.trend"}
         self.assertEqual(sorted(trend), [0.1, 0.4])
         self.assertFalse(any(r.knob == "cs.grains.trend" for r in rows))   # other samples: no blocking by seed
-        # one line through all steps: the bias 0.2 at 0.4 leans it, so 0.1 looks biased too (conservative:
-        # the line never hides a bias at a smaller step than the one that has it)
+        # one line through all steps: the bias 0.2 at 0.4 leans it, so 0.1 looks biased too (conservative
+        # for a bias that grows with the step; a step-like one, present from the smallest step on, the
+        # line underestimates there, and it is the pairs that must show it)
         self.assertEqual(trend[0.4].verdict, "biased")
         self.assertGreater(trend[0.4].shift, 0.1)
         self.assertEqual(trend[0.1].verdict, "biased")

@@ -123,7 +123,9 @@ def trend_rows(family, knob, ref_setting, by_setting, rows):
     measure, the shift at that setting predicted by one straight line in the setting fitted to every
     run of every numeric setting of the knob, blocked by seed (trade_stats.trend_shift), with its
     verdict. The line assumes the shift grows linearly in the setting (a consistent integrator's
-    leading error term); the pairs of each setting (the knob's own rows) catch a bias the line misses.
+    leading error term): it leans towards a bias at the largest settings (conservative at the smaller
+    ones) but underestimates a step-like shift present from the smallest settings on, which only the
+    pairs of each setting (the knob's own rows) can show.
     Only for paired knobs (the seeds of every setting start from the same samples); the grain count
     makes new samples and has none."""
     if not isinstance(ref_setting, (int, float)) or isinstance(ref_setting, bool):
