@@ -59,11 +59,13 @@ paper:
 	@$(MAKE) --no-print-directory campaign CAMPAIGN=paper; status=$$?; \
 	  python3 workflow/summarize.py --totals runs/paper/campaign_summary.json || status=1; exit $$status
 
-# a report of the paper campaign alone (after make paper): reports/paper/index.html
+# a report of the paper campaign alone (after make paper): reports/paper/index.html, and provenance.csv
+# (workflow/provenance_table.py: every case's status, commit, binary and scene hashes, CPU time)
 paper-report:
 	@mkdir -p reports/paper && rm -f reports/paper/results.json
 	@python3 validation/shear/shear_report.py --runs runs/paper --profile paper --report reports/paper --dem2d $(BUILD)/bin/dem2d; \
-	  status=$$?; python3 reports/make_report.py reports/paper && exit $$status
+	  status=$$?; python3 workflow/provenance_table.py --scenes $(SCENES)/paper --runs runs/paper --out reports/paper/provenance.csv || status=1; \
+	  python3 reports/make_report.py reports/paper && exit $$status
 
 # accept the current results as the golden regression values (review the report first): the small
 # golden scenes (tests/golden/golden.py, CTest label golden) and the quick campaign's metrics

@@ -31,7 +31,6 @@ Exit 0 when written, 1 when the runs are missing. Standard library + gnuplot.
 
 import argparse
 import csv
-import json
 import math
 import statistics
 import sys
@@ -41,8 +40,10 @@ HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
 sys.path.insert(0, str(REPO / "validation" / "shear"))
 sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(REPO / "workflow"))
 import make_scenes  # noqa: E402
 import paper_comparisons as pc  # noqa: E402
+import provenance_table  # noqa: E402  (workflow/: a campaign's provenance.csv)
 import study_cases  # noqa: E402
 import study_choice  # noqa: E402
 import study_figures  # noqa: E402
@@ -154,32 +155,6 @@ def bed_heights(preparations):
     return {c: [float(read_meta(f / "state_final.csv")["wall top y_m"]) for f in folders] for c, folders in preparations.items()}
 
 
-PROVENANCE = ["case", "status", "exit_code", "attempt", "git_commit", "git_dirty", "binary_sha256", "scene_sha256",
-              "cpu_s_all_segments", "wall_s", "finished", "host"]
-
-
-def write_provenance(scenes, runs_dir, path):
-    """REPORT/provenance.csv: every case of the campaign (preparations and shear runs) as its
-    provenance.json records it (workflow/run_case.py), or `missing`; returns (CPU s, cases run, cases)."""
-    total, ran, cases = 0.0, 0, sorted(p.stem for p in Path(scenes).glob("*.toml"))
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(PROVENANCE)
-        for case in cases:
-            p = Path(runs_dir) / case / "provenance.json"
-            if not p.exists():
-                w.writerow([case, "missing"] + [""] * (len(PROVENANCE) - 2))
-                continue
-            d = json.loads(p.read_text())
-            solver = d.get("solver", {})
-            cpu = d.get("cpu_s_all_segments") or 0.0
-            total += cpu
-            ran += d.get("status") == "completed"
-            w.writerow([case, d.get("status"), d.get("exit_code"), d.get("attempt"), solver.get("git_commit"), solver.get("git_dirty"),
-                        solver.get("binary_sha256"), d.get("scene_sha256"), fmt(cpu), fmt(d.get("wall_s")), d.get("finished"), d.get("host")])
-    return total, ran, len(cases)
-
-
 def write_choice_csv(path, table, chosen):
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
@@ -217,7 +192,7 @@ def main():
     classes = study_choice.classify(rows, order)
     write_choice_csv(report / "choice.csv", table, chosen)
     (report / "claims_table.md").write_text(study_choice.claims_table(rows, order, chosen))
-    cpu, ran, cases = write_provenance(scenes, runs_dir, report / "provenance.csv")
+    cpu, ran, cases = provenance_table.write(scenes, runs_dir, report / "provenance.csv")
     table_of_runs = runs_table(groups, order)
     write_runs_csv(report / "runs.csv", table_of_runs)
     config = args.configuration if args.configuration in configurations else chosen or order[0]
