@@ -88,7 +88,8 @@ def main():
         expect(text[0] == te.HEADER, f"ensembles.csv header: {text[0]}")
         rows = list(csv.DictReader(text))
         knobs = {r["knob"] for r in rows}
-        expect(knobs == {"cs.dt", "cs.grains", "cs.velocity", "short120.dt"}, f"knobs {knobs}")
+        # the trend rows of the paired numeric knobs with macroscopic measures (not the grain count: other samples)
+        expect(knobs == {"cs.dt", "cs.grains", "cs.velocity", "short120.dt", "cs.dt.trend", "cs.velocity.trend"}, f"knobs {knobs}")
         for r in rows:
             expect(r["verdict"] in ts.VERDICTS, f"verdict {r['verdict']!r} of {r}")
             expect(int(r["seeds"]) == len(mts.TOY.seeds), f"seeds of {r}")
@@ -111,7 +112,7 @@ def main():
         expect({"presets.preset_fast", "presets.preset_balanced", "presets.preset_reference"} <= ids, f"preset checks: {ids}")
         figs = [f for f in results["figures"] if f["section"] == "trade"]
         expect({f["id"] for f in figs} == {"trade.cs.dt.shift_vs_cost", "trade.cs.grains.shift_vs_cost", "trade.cs.velocity.shift_vs_cost",
-                                           "trade.order.order"},
+                                           "trade.cs.dt.trend.shift_vs_cost", "trade.cs.velocity.trend.shift_vs_cost", "trade.order.order"},
                f"figures {[f['id'] for f in figs]}")
         for f in figs:
             render(report, f)
