@@ -9,24 +9,24 @@
 #include <filesystem>
 #include <sstream>
 
+#include "boundaries/wall_motion_law.hpp"
 #include "clusters/catalogue.hpp"
 #include "clusters/reference_tables.hpp"
 #include "core/time_step.hpp"
-#include "boundaries/wall_motion_law.hpp"
 #include "damage/damage_criterion.hpp"
 #include "io/contacts_csv.hpp"
 #include "io/disc_state_csv.hpp"
+#include "io/input_error.hpp"
 #include "io/json.hpp"
 #include "io/text_file.hpp"
+#include "io/toml_reader.hpp"
+#include "scene/clusters_file_reader.hpp"
 #include "scene/glue.hpp"
-#include "io/input_error.hpp"
+#include "scene/sample_generation.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_checks.hpp"
-#include "scene/sample_generation.hpp"
-#include "scene/clusters_file_reader.hpp"
 #include "scene/scene_clusters.hpp"
 #include "scene/step_presets.hpp"
-#include "io/toml_reader.hpp"
 #include "scene/touching.hpp"
 
 namespace dem2d {
