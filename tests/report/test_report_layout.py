@@ -70,7 +70,9 @@ class ReportLayoutTest(unittest.TestCase):
         attention = html[html.index('id="attention"'):html.index('id="figures"')]
         for c in self.paper_results["checks"]:
             listed = f'>{c["id"]}<' in attention
-            self.assertEqual(listed, c["verdict"] in ("fail", "differs from the paper"), c["id"])
+            # a failed check and every verdict that the paper is not matched: the run checks' "differs
+            # from the paper" and the scored claims' "differs" (validation/shear/paper_comparisons.py)
+            self.assertEqual(listed, c["verdict"] in ("fail", "differs from the paper", "differs"), c["id"])
 
     def test_counts_per_section_add_up(self):
         view = make_report.build_view(self.paper_results, {f["id"]: "x.png" for f in self.paper_results["figures"]})
