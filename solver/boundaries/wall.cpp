@@ -29,6 +29,10 @@ int wall_touches(const Wall& w, double periodic_width, double cx, double cy, dou
   // touches where the centre projects inside it; the convex tip touches only where the centre lies
   // in its normal cone, i.e. beyond the end of both faces (otherwise the closer face carries the
   // contact and the tip would count it twice); the concave valleys never do.
+  // hypot only for a feature within reach: the squared distance rules out the rest first, with a
+  // margin far above its rounding so that the test on hypot's distance alone decides (bit-identical)
+  const double reach2 = reach * reach * (1.0 + 1e-9);
+  auto near = [&](double dx, double dy) { return dx * dx + dy * dy < reach2; };
   auto emit = [&](int feature, double px, double py, double dist) {
     if (count >= max_out) return;
     double wx = px + w.ox;
@@ -46,15 +50,19 @@ int wall_touches(const Wall& w, double periodic_width, double cx, double cy, dou
     const double tb = ((u - tipx) * ex - (v - H) * H) / len2;
     if (ta > 0 && ta < 1) {
       const double px = vx0 + ta * ex, py = ta * H;
-      const double dist = std::hypot(u - px, v - py);
-      if (dist < reach) emit(2 * (2 * static_cast<int>(tooth)), px, py, dist);
+      if (near(u - px, v - py)) {
+        const double dist = std::hypot(u - px, v - py);
+        if (dist < reach) emit(2 * (2 * static_cast<int>(tooth)), px, py, dist);
+      }
     }
     if (tb > 0 && tb < 1) {
       const double px = tipx + tb * ex, py = H - tb * H;
-      const double dist = std::hypot(u - px, v - py);
-      if (dist < reach) emit(2 * (2 * static_cast<int>(tooth) + 1), px, py, dist);
+      if (near(u - px, v - py)) {
+        const double dist = std::hypot(u - px, v - py);
+        if (dist < reach) emit(2 * (2 * static_cast<int>(tooth) + 1), px, py, dist);
+      }
     }
-    if (ta >= 1 && tb <= 0) {
+    if (ta >= 1 && tb <= 0 && near(u - tipx, v - H)) {
       const double dist = std::hypot(u - tipx, v - H);
       if (dist < reach) emit(2 * static_cast<int>(tooth) + 1, tipx, H, dist);
     }

@@ -11,6 +11,25 @@
 
 namespace dem2d {
 
+template <class T = double>
+struct BondForce {
+  T fn;            // normal force, compression positive, N
+  T ft;            // tangential force on the far disc along t, N
+  T viscous_work;  // energy taken by both dashpots this step, J (>= 0)
+};
+
+// delta = L0 - d (compression positive); delta_dot, vt: the pair's rates (contact/pair_kinematics.hpp);
+// cn, ct: the dashpots; xi: the tangential spring (updated). T: double or a SIMD pack of doubles.
+template <class T>
+inline BondForce<T> bond_force(T delta, T delta_dot, T vt, double dt, double kn, double kt, T cn, T ct, T& xi) {
+  xi = xi + vt * dt;
+  BondForce<T> f;
+  f.fn = kn * delta + cn * delta_dot;
+  f.ft = -kt * xi - ct * vt;
+  f.viscous_work = (cn * delta_dot * delta_dot + ct * vt * vt) * dt;
+  return f;
+}
+
 struct Bonds {
   std::vector<std::int32_t> i, j;  // disc indices (kept current when discs are re-sorted)
   std::vector<double> rest_length; // m

@@ -39,20 +39,24 @@ namespace dem2d {
 // |d_n| phi / dt divided by dv.t, to second order: atan(T) / T / (1 - w) = 1 + w - u^2/3 + O(phi^4)
 // (T = u / (1 - w); in a rigid rotation u = sin phi, w = 1 - cos phi). The exact form (a division
 // and an arctangent per contact) cost about 30 % of the benchmark's step.
-inline double line_rotation_factor(double u, double w) { return 1.0 + w - u * u * (1.0 / 3); }
+// T: double, or a SIMD pack of doubles (the bond pass computes two bonds at once, sim/bond_pass.cpp:
+// element-wise IEEE operations in the same order, so each lane has the bits of the scalar form).
+template <class T>
+inline T line_rotation_factor(T u, T w) { return 1.0 + w - u * u * (1.0 / 3); }
 
+template <class T = double>
 struct PairRates {
-  double delta_dot;  // closing rate, m/s
-  double vt;         // slip of j relative to i at the contact point along t = (-ny, nx), m/s
-  double ai, aj;     // lever arms, m
+  T delta_dot;  // closing rate, m/s
+  T vt;         // slip of j relative to i at the contact point along t = (-ny, nx), m/s
+  T ai, aj;     // lever arms, m
 };
 
 // nx, ny: unit vector from i to j; inv_d = 1/|d_n|; rvx, rvy: v_j - v_i at n-1/2; dt: 0 for F_0.
-inline PairRates pair_rates(double nx, double ny, double d, double inv_d, double rvx, double rvy, double ri, double rj,
-                            double omi, double omj, double dt) {
-  const double vn = rvx * nx + rvy * ny, vtl = -rvx * ny + rvy * nx;
-  const double h = dt * inv_d;
-  PairRates p;
+template <class T>
+inline PairRates<T> pair_rates(T nx, T ny, T d, T inv_d, T rvx, T rvy, T ri, T rj, T omi, T omj, double dt) {
+  const T vn = rvx * nx + rvy * ny, vtl = -rvx * ny + rvy * nx;
+  const T h = dt * inv_d;
+  PairRates<T> p;
   p.delta_dot = -vn + 0.5 * h * (rvx * rvx + rvy * rvy);
   p.ai = 0.5 * (d + ri - rj);
   p.aj = d - p.ai;

@@ -139,12 +139,11 @@ void Simulation::find_wall_candidates() {
 }
 
 // sqrt(m_eff) of every listed pair and every bond, m_eff = 1 / (1/m_i + 1/m_j): the dashpots'
-// c = 2 zeta sqrt(k m_eff) without a square root and a division per contact and step. Called after
-// every rebuild (bonds change only with a rebuild: damage sets topology_changed_) and restore.
+// c = 2 zeta sqrt(k m_eff) without a square root and a division per contact and step; and the bonds'
+// slots of the bond pass. Called after every rebuild (bonds change only with a rebuild: damage sets
+// topology_changed_) and restore.
 void Simulation::index_pair_masses() {
-  bond_meff_sqrt_.resize(bonds.size());
-  for (std::size_t k = 0; k < bonds.size(); ++k)
-    bond_meff_sqrt_[k] = 1.0 / std::sqrt(discs.inv_mass[static_cast<std::size_t>(bonds.i[k])] + discs.inv_mass[static_cast<std::size_t>(bonds.j[k])]);
+  bond_slots_.build(discs.size(), bonds, discs.inv_mass, discs.radius, settings.max_overlap_fraction);
   const auto& start = nlist_.start();
   const auto& partner = nlist_.partner();
   pair_meff_sqrt_.resize(partner.size());
@@ -180,9 +179,13 @@ void Simulation::compute_forces() {
   bad_i_ = -1;
   bad_bond_ = false;
   if (!walls.empty()) wall_forces();
-  if (bonds.size()) bond_forces();
-  if (settings.periodic_width > 0) settings.energy_audit ? disc_forces<true, true>() : disc_forces<true, false>();
-  else settings.energy_audit ? disc_forces<false, true>() : disc_forces<false, false>();
+  const bool periodic = settings.periodic_width > 0, audit = settings.energy_audit;
+  if (bonds.size()) {
+    if (periodic) audit ? bond_forces<true, true>() : bond_forces<true, false>();
+    else audit ? bond_forces<false, true>() : bond_forces<false, false>();
+  }
+  if (periodic) audit ? disc_forces<true, true>() : disc_forces<true, false>();
+  else audit ? disc_forces<false, true>() : disc_forces<false, false>();
   if (!walls.empty()) add_glued_forces_and_wall_work();
   if (bad_i_ >= 0) {
     std::ostringstream m;

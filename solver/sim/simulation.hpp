@@ -19,6 +19,7 @@
 #include "clusters/cluster_set.hpp"
 #include "clusters/reference_tables.hpp"
 #include "damage/damage_settings.hpp"
+#include "contact/bond_slots.hpp"
 #include "contact/bonds.hpp"
 #include "contact/contact_law.hpp"
 #include "contact/neighbour_list.hpp"
@@ -116,12 +117,12 @@ class Simulation {
   template <bool Periodic, bool Audit> void disc_forces();
   template <bool Periodic, bool Gravity> void kick_drift();
   void wall_forces();
+  template <bool Periodic, bool Audit> void bond_forces();
   void add_glued_forces_and_wall_work();
   void move_walls();
   void place_glued_discs();
   void remove_glued_gravity_power();
   double glued_mass(const Wall& w) const;
-  void bond_forces();
   void after_kick();
   void apply_damage();
   void check_energy();
@@ -140,8 +141,7 @@ class Simulation {
   BondedPairs bonded_;  // the pairs the neighbour list leaves to the bonds (by id), rebuilt with it
   std::vector<std::int32_t> bond_id_a_, bond_id_b_;  // scratch of rebuild
   std::vector<double> pair_meff_sqrt_;  // per listed pair (index_pair_masses)
-  std::vector<double> bond_meff_sqrt_;  // per bond (index_pair_masses)
-  std::vector<double> bond_fx_, bond_fy_, bond_tqi_, bond_tqj_;  // scratch of bond_forces
+  BondSlots bond_slots_;  // the bonds in the bond pass's order (index_pair_masses)
   std::int64_t step_ = 0;
   double time_ = 0;
   double disp_bound_ = 0;      // bound on disc displacement since the last rebuild, m
