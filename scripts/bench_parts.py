@@ -86,7 +86,7 @@ def run(dem2d, text, work):
     path = work / "scene.toml"
     path.write_text(text)
     out = work / "out"
-    subprocess.run([dem2d, "run", str(path), "--out", str(out), "--quiet"], check=True)
+    subprocess.run([dem2d, "run", str(path), "--out", str(out), "--overwrite", "--quiet"], check=True)
     s = json.loads((out / "summary.json").read_text())
     return 1e9 / s["particle_steps_per_s"], s["discs"], s["steps_done"]
 

@@ -126,3 +126,7 @@ add_test(NAME architecture.layers
          COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/architecture -p "test_*.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.layers PROPERTIES LABELS "fast" TIMEOUT 60)
+
+# make bench-parts runs end to end (its repeated runs reuse one folder: --overwrite); timings untested.
+add_test(NAME bench.parts_runs COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench/test_bench_parts.sh $<TARGET_FILE:dem2d>)
+set_tests_properties(bench.parts_runs PROPERTIES LABELS "cli;fast" TIMEOUT 300)

@@ -7,13 +7,15 @@ namespace dem2d {
 namespace {
 
 const char* kRun =
-    "usage: dem2d run SCENE.toml --out DIR [--quiet] [--resume]\n"
+    "usage: dem2d run SCENE.toml --out DIR [--quiet] [--resume | --overwrite]\n"
     "  Runs the scene (docs/scene_reference.md) and writes its outputs into DIR: summary.json,\n"
     "  timeseries.csv, state_final.csv and the optional files the scene asks for (docs/scene_reference.md,\n"
     "  \"Output files\"; read them with python/dem2d, docs/python.md).\n"
-    "  --out DIR, --out=DIR  the output folder (created if missing; files of the same names are replaced)\n"
+    "  --out DIR, --out=DIR  the output folder (created if missing; one that holds another run's outputs is\n"
+    "                        refused, exit code 2)\n"
     "  --quiet               no progress on stderr\n"
     "  --resume              continue from DIR/checkpoint.bin, bit-identical to an uninterrupted run\n"
+    "  --overwrite           remove another run's outputs from DIR first (docs/scene_reference.md, \"Output folder\")\n"
     "  exit codes: 0 ok, 1 failure, 2 bad input, 3 numerical blow-up, 4 not at rest ([stop]),\n"
     "              128 + signal when stopped by SIGINT/SIGTERM (a checkpoint is written)\n";
 const char* kCheck =
