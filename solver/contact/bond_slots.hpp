@@ -44,10 +44,9 @@ class BondSlots {
       meff_sqrt_[s] = 1.0 / std::sqrt(inv_mass[ia] + inv_mass[ib]);
       limit_[s] = overlap_limit * std::min(radius[ia], radius[ib]);
     }
-    built_for_ = nb;
   }
   // False after bonds were added or removed without a rebuild (tests edit them directly).
-  bool fits(const Bonds& bonds) const { return built_for_ == bonds.size(); }
+  bool fits(const Bonds& bonds) const { return bond_.size() == bonds.size(); }
   std::size_t size() const { return bond_.size(); }
 
   const std::int32_t* bond() const { return bond_.data(); }  // slot -> bond index k
@@ -61,7 +60,6 @@ class BondSlots {
   static std::int32_t near_of(const Bonds& b, std::size_t k) { return b.i[k] < b.j[k] ? b.i[k] : b.j[k]; }
   std::vector<std::int32_t> bond_, near_, far_, scratch_;
   std::vector<double> rest_, meff_sqrt_, limit_;
-  std::size_t built_for_ = static_cast<std::size_t>(-1);
 };
 
 }  // namespace dem2d

@@ -4,9 +4,9 @@
 // CPU has: each lane performs the scalar form's IEEE operations in the same order (no fused
 // multiply-add: the build has no -march flag), so a lane's result has the bits of the scalar form,
 // which computes the odd last bond. The forces are added to both discs at once, bond by bond in slot
-// order. Measured (dem2d bench, clusters-C5A: 2500 discs, 3500 bonds, best of 3): 23.5 M
-// particle-steps/s with the former pass (one bond at a time, forces stored per bond and scattered in
-// a second loop) -> 31.4 M, with the plain-disc kernel at 31.7-33.4 M in the same runs.
+// order. Measured (dem2d bench --n 2700 --repeats 3, five runs of each build, each scene's best;
+// clusters-C5A: 2500 discs, 3500 bonds): 24.4 M particle-steps/s with the former pass (one bond at a
+// time, forces stored per bond and scattered in a second loop) -> 31.6 M; plain discs 34.2 M.
 #include <emmintrin.h>
 
 #include <cmath>
