@@ -21,7 +21,7 @@ SimulationSettings bench_settings(const BenchSpec& spec) {
   SimulationSettings s;
   s.dt = spec.dt;
   s.periodic_width = spec.width;
-  s.disc_law = ContactLaw{1.2e6, 1.2e6, 0.4, 0.05, 0.05};
+  s.disc_law = LinearSpringLaw{1.2e6, 1.2e6, 0.4, 0.05, 0.05};
   s.skin = 0.1 * kDmin;
   s.energy_check_interval = 0;  // the benchmark measures the kernel alone
   return s;

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "contact/contact_law.hpp"
+#include "contact/contact_laws.hpp"
 
 namespace dem2d {
 

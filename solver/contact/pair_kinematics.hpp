@@ -1,6 +1,6 @@
 #pragma once
 // Relative motion of two discs i, j at their shared contact point, as the dashpots and the tangential
-// spring of contacts (contact_law.hpp) and bonds (bonds.hpp) see it over the step n-1 -> n.
+// spring of contacts (linear_spring_law.hpp) and bonds (bonds.hpp) see it over the step n-1 -> n.
 //
 // Contact point: on the line of centres, midway between the two surfaces, so the lever arms are
 //   a_i = (d + r_i - r_j) / 2,   a_j = (d + r_j - r_i) / 2,   a_i + a_j = d = |x_j - x_i|

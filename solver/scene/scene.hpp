@@ -7,7 +7,7 @@
 
 #include "boundaries/wall.hpp"
 #include "clusters/declustering.hpp"
-#include "contact/contact_law.hpp"
+#include "contact/contact_laws.hpp"
 #include "core/disc_spec.hpp"
 #include "damage/damage_settings.hpp"
 #include "io/contacts_csv.hpp"
@@ -39,7 +39,7 @@ struct Scene {
   // initial centre distance)
   std::vector<std::array<int, 2>> bonds;
   std::vector<double> bond_rest_length, bond_xi;
-  ContactLaw bond_law;
+  LinearSpringLaw bond_law;  // the bonds' springs: linear (paper section I.A), whatever the contact law
   // [[cluster]] (and [discs_file] clusters_path): each placed cluster's discs (indices into `discs`, in local-number order) and its
   // reference shape; its bonds are in `bonds` too.
   struct Cluster {

@@ -140,15 +140,14 @@ double scene_critical_step(const Scene& s) {
   for (const auto& d : s.discs) rmin = std::min(rmin, d.radius);
   const double m_min = s.density * M_PI * rmin * rmin * s.settings.thickness;
   double dt = std::numeric_limits<double>::infinity();
-  const ContactLaw& l = s.settings.disc_law;
-  if (s.discs.size() >= 2) dt = std::min(dt, contact_critical_step(l.kn, l.kt, l.zeta_n, l.zeta_t, 1 / m_min, 1 / m_min));
-  if (!s.bonds.empty()) {
-    const ContactLaw& b = s.bond_law;
-    dt = std::min(dt, contact_critical_step(b.kn, b.kt, b.zeta_n, b.zeta_t, 1 / m_min, 1 / m_min));
-  }
+  auto step_of = [](const ContactLaw& law, double inv_m_i, double inv_m_j) {
+    return std::visit([&](const auto& l) { return l.critical_step(inv_m_i, inv_m_j); }, law);
+  };
+  if (s.discs.size() >= 2) dt = std::min(dt, step_of(s.settings.disc_law, 1 / m_min, 1 / m_min));
+  if (!s.bonds.empty()) dt = std::min(dt, s.bond_law.critical_step(1 / m_min, 1 / m_min));
   for (const Wall& w : s.walls) {
     const double inv_w = motion_law(w.motion).force_driven ? 1.0 / w.mass : 0.0;
-    dt = std::min(dt, contact_critical_step(w.law.kn, w.law.kt, w.law.zeta_n, w.law.zeta_t, 1 / m_min, inv_w));
+    dt = std::min(dt, step_of(w.law, 1 / m_min, inv_w));
   }
   return dt;
 }

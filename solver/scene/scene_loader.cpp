@@ -37,16 +37,6 @@ constexpr std::size_t kMaxSceneBytes = 4u << 20;  // 4 MiB
 // catalogue clusters scaled from their 0.3 mm discs (Table 2) to between 0.3 nm and 300 m
 const Range kSizeScale = Range::closed(1e-6, 1e6);
 
-ContactLaw read_law(TomlTable& t, const ContactLaw& fallback) {
-  ContactLaw law;
-  law.kn = t.number("kn_N_m", fallback.kn, Range::positive());
-  law.kt = t.number("kt_N_m", fallback.kt, Range::positive());
-  law.mu = t.number("friction", fallback.mu, Range::non_negative());
-  law.zeta_n = t.number("damping_ratio", fallback.zeta_n, Range::closed(0, 1));
-  law.zeta_t = t.number("tangential_damping_ratio", t.has("damping_ratio") ? law.zeta_n : fallback.zeta_t, Range::closed(0, 1));
-  return law;
-}
-
 // A preset names a dt_fraction (scene/step_presets.hpp).
 double preset_fraction(TomlTable& t) {
   std::set<std::string> names;
@@ -78,11 +68,7 @@ void read_domain(TomlTable& t, Scene& s) {
 void read_material(TomlTable& t, Scene& s) {
   s.density = t.number("density_kg_m3", Range::positive());
   s.settings.thickness = t.number("thickness_m", Range::positive());
-  s.settings.disc_law.kn = t.number("kn_N_m", Range::positive());
-  s.settings.disc_law.kt = t.number("kt_N_m", Range::positive());
-  s.settings.disc_law.mu = t.number("friction", Range::non_negative());
-  s.settings.disc_law.zeta_n = t.number("damping_ratio", Range::closed(0, 1));
-  s.settings.disc_law.zeta_t = t.number("tangential_damping_ratio", s.settings.disc_law.zeta_n, Range::closed(0, 1));
+  s.settings.disc_law = read_contact_law(t, nullptr);  // the law's own keys (contact/contact_laws.hpp)
   t.finish();
 }
 
@@ -180,8 +166,9 @@ Wall read_wall(TomlTable& t, const Scene& s, const DiscStateFile& state) {
     w.vx = -vt * w.ny;
     w.vy = vt * w.nx;
   }
-  w.law = read_law(t, s.settings.disc_law);
-  w.servo_kn = std::max(w.law.kn, s.settings.disc_law.kn);
+  w.law = read_contact_law(t, &s.settings.disc_law);
+  const auto stiffness = [](const ContactLaw& l) { return std::visit([](const auto& law) { return law.normal_stiffness(); }, l); };
+  w.servo_kn = std::max(stiffness(w.law), stiffness(s.settings.disc_law));
   w.glue_touching = t.text("glue", "none", {"none", "touching"}) == "touching";
   if (w.glue_touching && discs_touching_wall(w, s).empty())
     t.refuse("glue", "no disc touches wall \"" + w.name + "\" (an overlap, or a gap of at most " + std::to_string(kTouchingTolerance) +
@@ -470,10 +457,15 @@ Scene load_scene(const std::string& path) {
                      "a contact history continues the discs file's own discs: the scene may have no other discs ([[disc]], [[cluster]], [[sample]])");
   check_masses(top, s);
   for (auto& w : top.tables("wall")) s.walls.push_back(read_wall(w, s, state));
-  s.bond_law = s.settings.disc_law;
+  // the bonds' springs: the material's when its contact law is the linear one, else [bond_material] whole
+  const LinearSpringLaw* linear = std::get_if<LinearSpringLaw>(&s.settings.disc_law);
+  if (linear) s.bond_law = *linear;
   if (auto bm = top.table("bond_material")) {
-    s.bond_law = read_law(*bm, s.settings.disc_law);
+    s.bond_law = LinearSpringLaw::read(*bm, linear);
     bm->finish();
+  } else if (!linear && (!s.bonds.empty() || !top.tables("bond").empty())) {
+    top.refuse("bond_material", "bonds are linear springs: with material.contact_law = \"" + contact_law_name(s.settings.disc_law) +
+                                    "\" they need a [bond_material] table with their stiffnesses");
   }
   for (auto& b : top.tables("bond")) s.bonds.push_back(read_bond(b, s));
   if (auto d = top.table("damage")) read_damage(*d, s);

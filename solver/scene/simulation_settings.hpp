@@ -3,7 +3,7 @@
 // loader reads each key with the default of this struct (docs/scene_reference.md names the keys);
 // build_simulation copies the struct whole, and a hand-built Simulation (tests, the benchmark) starts
 // from the same values.
-#include "contact/contact_law.hpp"
+#include "contact/contact_laws.hpp"
 
 namespace dem2d {
 

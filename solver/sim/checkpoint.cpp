@@ -4,6 +4,8 @@
 // and reading, so the two cannot drift apart.
 #include "sim/simulation.hpp"
 
+#include <variant>
+
 #include "io/binary_stream.hpp"
 
 namespace dem2d {
@@ -20,7 +22,7 @@ void transfer_wall(A& a, Wl& x) {
   a.io(x.teeth);
   a.io(x.contacts);
   a.io(x.glued_partners);
-  a.io(x.law);
+  std::visit([&a](auto& law) { a.io(law); }, x.law);  // the law's parameters (its kind is the scene's)
   a.io(x.glued_ids);
   a.io(x.glued_dx);
   a.io(x.glued_dy);

@@ -12,6 +12,7 @@
 #include "sim/contact_state.hpp"
 
 #include <cmath>
+#include <variant>
 #include <map>
 #include <set>
 #include <sstream>
@@ -62,10 +63,14 @@ ContactsFile Simulation::contacts() const {
   }
   // The forces of a contact as the contact law gives them at this step (no history increment).
   auto evaluate = [](ContactRow& r, const ContactLaw& law, double delta, double delta_dot, double vt, double meff, double xi) {
-    const ContactForce c = contact_force(delta, delta_dot, vt, 0.0, dashpot(law.zeta_n, law.kn, meff), dashpot(law.zeta_t, law.kt, meff), law, xi);
-    r.fn = c.fn;
-    r.ft = c.ft;
-    r.sliding = c.fn > 0 && law.mu > 0 && std::fabs(c.ft) >= (1 - 1e-12) * law.mu * c.fn;
+    std::visit(
+        [&](const auto& l) {
+          const ContactForce c = l.force_now(delta, delta_dot, vt, meff, xi);
+          r.fn = c.fn;
+          r.ft = c.ft;
+          r.sliding = l.sliding(c);
+        },
+        law);
   };
   const auto& start = nlist_.start();
   const auto& partner = nlist_.partner();

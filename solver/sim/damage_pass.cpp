@@ -3,6 +3,7 @@
 // of one fragment are removed, and every break is recorded.
 #include <algorithm>
 #include <cmath>
+#include <variant>
 #include <limits>
 #include <map>
 
@@ -109,7 +110,7 @@ void Simulation::apply_damage() {
       const double delta = bonds.rest_length[k] - d;
       // what the pair keeps as an ordinary contact (a fresh contact: overlap only, no history)
       const double overlap = discs.radius[i] + discs.radius[j] - d;
-      const double kept = overlap > 0 ? 0.5 * settings.disc_law.kn * overlap * overlap : 0.0;
+      const double kept = overlap > 0 ? std::visit([&](const auto& l) { return l.normal_energy(overlap); }, settings.disc_law) : 0.0;
       ledger.bond_breakage += 0.5 * bonds.kn * delta * delta + 0.5 * bonds.kt * bonds.xi[k] * bonds.xi[k] - kept;
     }
     return drop;

@@ -1,14 +1,27 @@
 // The hot loops: disc-disc contact forces over the half neighbour list, and the central-difference
 // kick and drift of every disc (see simulation.hpp).
 #include <cmath>
+#include <variant>
 
 #include "contact/pair_kinematics.hpp"
 #include "sim/simulation.hpp"
 
 namespace dem2d {
 
-template <bool Periodic, bool Audit>
+// The pair pass for the scene's contact law (contact/contact_laws.hpp), chosen once per step: the
+// pair loop below is compiled for each registered law.
 void Simulation::disc_forces() {
+  const bool periodic = settings.periodic_width > 0, audit = settings.energy_audit;
+  std::visit(
+      [&](const auto& law) {
+        if (periodic) audit ? disc_forces<true, true>(law) : disc_forces<true, false>(law);
+        else audit ? disc_forces<false, true>(law) : disc_forces<false, false>(law);
+      },
+      settings.disc_law);
+}
+
+template <bool Periodic, bool Audit, class Law>
+void Simulation::disc_forces(const Law law) {  // a copy: the loop's stores cannot alias it
   const std::size_t n = discs.size();
   PackedState* P = packed_.data();
   PackedForce* F = force_.data();
@@ -17,9 +30,8 @@ void Simulation::disc_forces() {
   const std::int32_t* partner = nlist_.partner().data();
   double* hist = nlist_.history().data();
   const double* msq = pair_meff_sqrt_.data();
-  const ContactLaw law = settings.disc_law;
+  const typename Law::Pass pass = law.pass();
   const double dt = force_dt_, w = settings.periodic_width, half_w = 0.5 * w;
-  const double cn0 = dashpot_per_root_mass(law.zeta_n, law.kn), ct0 = dashpot_per_root_mass(law.zeta_t, law.kt);
   const double olim = settings.max_overlap_fraction;
   double friction = 0, sliding = 0, viscous = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -52,7 +64,7 @@ void Simulation::disc_forces() {
       // relative motion of j w.r.t. i at the contact point, the middle of the overlap; t = (-ny, nx)
       const PairRates pr = pair_rates(nx, ny, d, inv_d, pj.vx - pi.vx, pj.vy - pi.vy, pi.r, pj.r, pi.om, pj.om, dt);
       const double meff_sqrt = msq[k];  // sqrt(m_eff), m_eff = 1 / (1/m_i + 1/m_j)
-      const ContactForce c = contact_force(delta, pr.delta_dot, pr.vt, dt, cn0 * meff_sqrt, ct0 * meff_sqrt, law, hist[k]);
+      const ContactForce c = law.force(pass, delta, pr.delta_dot, pr.vt, dt, meff_sqrt, hist[k]);
       // force on j: fn n + ft t; on i the opposite; torque -a ft on each (a_i + a_j = d: no net moment)
       const double Fx = c.fn * nx - c.ft * ny, Fy = c.fn * ny + c.ft * nx;
       fxi -= Fx;
@@ -116,10 +128,6 @@ void Simulation::kick_drift() {
   gravity_power_ = gp;
 }
 
-template void Simulation::disc_forces<true, true>();
-template void Simulation::disc_forces<true, false>();
-template void Simulation::disc_forces<false, true>();
-template void Simulation::disc_forces<false, false>();
 template void Simulation::kick_drift<true, true>();
 template void Simulation::kick_drift<true, false>();
 template void Simulation::kick_drift<false, true>();

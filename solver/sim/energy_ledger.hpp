@@ -10,7 +10,7 @@ namespace dem2d {
 struct EnergyLedger {
   double initial = 0;         // kinetic + elastic at t = 0, J
   double friction = 0;        // frictional dissipation over extra-cluster contacts (once per contact), J;
-                              // the slips booked trapezoidally in the force (contact/contact_law.hpp)
+                              // the slips booked trapezoidally in the force (contact/linear_spring_law.hpp)
   double sliding_work = 0;    // the same slips as Eq. 2, sum |ft| d_delta_s (once per contact), J; not in the audit
   double viscous = 0;         // dashpots, J
   double external = 0;        // work done on the system, J

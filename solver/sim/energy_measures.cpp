@@ -1,5 +1,6 @@
 // Energies and contact counts of the current (observed) step; see sim/energy_ledger.hpp.
 #include <cmath>
+#include <variant>
 
 #include "boundaries/wall_motion_law.hpp"
 #include "sim/simulation.hpp"
@@ -69,7 +70,8 @@ double Simulation::elastic_energy() const {
       if (width > 0) dx -= width * std::round(dx / width);
       const double dy = discs.y[j] - discs.y[i];
       const double delta = discs.radius[i] + discs.radius[j] - std::sqrt(dx * dx + dy * dy);
-      if (delta > 0) el += contact_elastic_energy(delta, hist[static_cast<std::size_t>(k)], settings.disc_law);
+      const double xi = hist[static_cast<std::size_t>(k)];
+      if (delta > 0) el += std::visit([&](const auto& l) { return l.elastic_energy(delta, xi); }, settings.disc_law);
     }
   }
   WallTouch touch[kSlots];
@@ -84,7 +86,7 @@ double Simulation::elastic_energy() const {
           const std::size_t idx = i * kSlots + static_cast<std::size_t>(s);
           if (slot_key_[idx] == key && slot_stamp_[idx] == step_) xi = slot_xi_[idx];
         }
-        el += contact_elastic_energy(discs.radius[i] - touch[q].dist, xi, walls[w].law);
+        el += std::visit([&](const auto& l) { return l.elastic_energy(discs.radius[i] - touch[q].dist, xi); }, walls[w].law);
       }
     }
   }
@@ -114,7 +116,7 @@ Simulation::ContactStats Simulation::contact_stats() const {
       const double d2 = dx * dx + dy * dy;
       if (d2 < rs * rs) {
         ++c.count;
-        c.normal_force_sum += settings.disc_law.kn * (rs - std::sqrt(d2));
+        c.normal_force_sum += std::visit([&](const auto& l) { return l.normal_spring_force(rs - std::sqrt(d2)); }, settings.disc_law);
       }
     }
   WallTouch touch[kSlots];
@@ -124,7 +126,7 @@ Simulation::ContactStats Simulation::contact_stats() const {
       const int nt = wall_touches(walls[w], width, discs.x[i], discs.y[i], discs.radius[i], touch, kSlots);
       for (int q = 0; q < nt; ++q) {
         ++c.count;
-        c.normal_force_sum += walls[w].law.kn * (discs.radius[i] - touch[q].dist);
+        c.normal_force_sum += std::visit([&](const auto& l) { return l.normal_spring_force(discs.radius[i] - touch[q].dist); }, walls[w].law);
       }
     }
   return c;

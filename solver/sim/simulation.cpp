@@ -184,8 +184,7 @@ void Simulation::compute_forces() {
     if (periodic) audit ? bond_forces<true, true>() : bond_forces<true, false>();
     else audit ? bond_forces<false, true>() : bond_forces<false, false>();
   }
-  if (periodic) audit ? disc_forces<true, true>() : disc_forces<true, false>();
-  else audit ? disc_forces<false, true>() : disc_forces<false, false>();
+  disc_forces();
   if (!walls.empty()) add_glued_forces_and_wall_work();
   if (bad_i_ >= 0) {
     std::ostringstream m;

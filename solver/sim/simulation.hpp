@@ -21,7 +21,7 @@
 #include "damage/damage_settings.hpp"
 #include "contact/bond_slots.hpp"
 #include "contact/bonds.hpp"
-#include "contact/contact_law.hpp"
+#include "contact/contact_laws.hpp"
 #include "contact/neighbour_list.hpp"
 #include "core/discs.hpp"
 #include "io/contacts_csv.hpp"
@@ -114,9 +114,12 @@ class Simulation {
   void pack_state();
   void sync_discs();
   void compute_forces();
-  template <bool Periodic, bool Audit> void disc_forces();
+  void disc_forces();  // for the scene's contact law, in the pair loop below
+  template <bool Periodic, bool Audit, class Law> void disc_forces(Law law);
   template <bool Periodic, bool Gravity> void kick_drift();
   void wall_forces();
+  // One wall's contacts under its law; adds the slips and dashpot work to the sums (friction, sliding, viscous).
+  template <class Law> void wall_contacts(std::size_t w, Law law, double& friction, double& sliding, double& viscous);
   template <bool Periodic, bool Audit> void bond_forces();
   void add_glued_forces_and_wall_work();
   void move_walls();

@@ -1,5 +1,6 @@
 // Disc-wall contacts, wall motion and the work the walls do.
 #include <cmath>
+#include <variant>
 
 #include "boundaries/wall_motion_law.hpp"
 #include "sim/simulation.hpp"
@@ -7,93 +8,102 @@
 namespace dem2d {
 
 void Simulation::wall_forces() {
-  const double dt = force_dt_;
-  const std::int64_t stamp = step_;  // the step whose forces these are
   double friction = 0, sliding = 0, viscous = 0;
-  WallTouch touch[kSlots];
-  for (std::size_t w = 0; w < walls.size(); ++w) {
-    Wall& wl = walls[w];
-    const ContactLaw& law = wl.law;
-    const double cn0 = dashpot_per_root_mass(law.zeta_n, law.kn), ct0 = dashpot_per_root_mass(law.zeta_t, law.kt);
-    double wfx = 0, wfy = 0;
-    int contacts = 0;
-    for (const std::int32_t ii : wall_candidates_[w]) {
-      const std::size_t i = static_cast<std::size_t>(ii);
-      const PackedState& p = packed_[i];
-      const int nt = wall_touches(wl, settings.periodic_width, p.x, p.y, p.r, touch, kSlots);
-      for (int q = 0; q < nt; ++q) {
-        const WallTouch& tc = touch[q];
-        const std::int32_t key = static_cast<std::int32_t>(w) * (1 << 24) + tc.feature;
-        // this feature's history if it was touched at the previous step, else a free slot
-        int slot = -1, free_slot = -1;
-        for (int s = 0; s < kSlots; ++s) {
-          const std::size_t idx = i * kSlots + static_cast<std::size_t>(s);
-          if (slot_key_[idx] == key && slot_stamp_[idx] == stamp - 1) { slot = s; break; }
-          if (free_slot < 0 && slot_stamp_[idx] < stamp - 1) free_slot = s;
-        }
-        if (slot < 0) {
-          // A contact sliding over a tooth tip passes face -> tip -> face: it is one contact, so it
-          // keeps its tangential spring (the normal turns continuously at the hand-over, and a
-          // face and its tip never touch at once). Any other new feature starts unloaded.
-          for (int s = 0; s < kSlots; ++s) {
-            const std::size_t idx = i * kSlots + static_cast<std::size_t>(s);
-            if (slot_stamp_[idx] == stamp - 1 && slot_key_[idx] >> 24 == static_cast<std::int32_t>(w) &&
-                tip_and_its_face(slot_key_[idx] & 0xFFFFFF, tc.feature)) {
-              slot = s;
-              slot_key_[idx] = key;
-              break;
-            }
-          }
-        }
-        if (slot < 0) {
-          if (free_slot < 0) continue;  // more than kSlots features at once: impossible for r < period
-          slot = free_slot;
-          slot_key_[i * kSlots + static_cast<std::size_t>(slot)] = key;
-          slot_xi_[i * kSlots + static_cast<std::size_t>(slot)] = 0.0;
-        }
-        const std::size_t idx = i * kSlots + static_cast<std::size_t>(slot);
-        slot_stamp_[idx] = stamp;
-        // normal from the wall point to the disc centre: the wall is body i, the disc body j
-        const double inv_d = 1.0 / tc.dist;
-        const double nx = (p.x - tc.px) * inv_d, ny = (p.y - tc.py) * inv_d;
-        const double delta = p.r - tc.dist;
-        if (delta > settings.max_overlap_fraction * p.r) { bad_i_ = ii; bad_j_ = -1; bad_bond_ = false; }
-        // The contact point is the middle of the overlap, at the arm a = r - delta/2 from the centre
-        // (the rule of disc pairs, contact/pair_kinematics.hpp); the slip velocity and the torque use
-        // the same arm, so the contact's power is fn delta_dot + ft vt. The wall translates without
-        // rotating, so any of its points moves at its velocity. Closing rate: along a face the
-        // distance changes at exactly -dv.n; at a tip (feature odd) the normal turns with the disc's
-        // motion about the tip, and the rate is the chord form of pair_kinematics.hpp, exact for
-        // d_{n-1} = d_n - dv dt (the tip moves with the wall).
-        const double rvx = p.vx - wl.vx, rvy = p.vy - wl.vy;
-        const double arm = p.r - 0.5 * delta;
-        double delta_dot = -(rvx * nx + rvy * ny);
-        if (tc.feature & 1) delta_dot += 0.5 * dt * inv_d * (rvx * rvx + rvy * rvy);
-        const double vt = -rvx * ny + rvy * nx - p.om * arm;
-        const double msq = 1.0 / std::sqrt(p.im);  // m_eff = m: the wall is rigid
-        const ContactForce c = contact_force(delta, delta_dot, vt, dt, cn0 * msq, ct0 * msq, law, slot_xi_[idx]);
-        const double Fx = c.fn * nx - c.ft * ny, Fy = c.fn * ny + c.ft * nx;
-        force_[i].fx += Fx;
-        force_[i].fy += Fy;
-        force_[i].tq -= arm * c.ft;
-        wfx -= Fx;
-        wfy -= Fy;
-        contacts += c.fn > 0 && !discs.glued[i];
-        if (c.friction_work > 0) {
-          discs.sliding_work[i] += c.friction_work;
-          sliding += c.friction_work;
-        }
-        friction += c.friction_dissipation;
-        viscous += c.viscous_work;
-      }
-    }
-    wl.fx = wfx;
-    wl.fy = wfy;
-    wl.contacts = contacts + wl.glued_partners;
-  }
+  for (std::size_t w = 0; w < walls.size(); ++w)
+    std::visit([&](const auto& law) { wall_contacts(w, law, friction, sliding, viscous); }, walls[w].law);
   ledger.friction += friction;
   ledger.sliding_work += sliding;
   ledger.viscous += viscous;
+}
+
+template <class Law>
+void Simulation::wall_contacts(std::size_t w, const Law law, double& friction_sum, double& sliding_sum, double& viscous_sum) {
+  // the sums continue in registers (stores to the force records could alias references) and are
+  // written back at the end: the same additions in the same order as one running sum over the walls
+  double friction = friction_sum, sliding = sliding_sum, viscous = viscous_sum;
+  const double dt = force_dt_;
+  const std::int64_t stamp = step_;  // the step whose forces these are
+  WallTouch touch[kSlots];
+  Wall& wl = walls[w];
+  const typename Law::Pass pass = law.pass();
+  double wfx = 0, wfy = 0;
+  int contacts = 0;
+  for (const std::int32_t ii : wall_candidates_[w]) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    const PackedState& p = packed_[i];
+    const int nt = wall_touches(wl, settings.periodic_width, p.x, p.y, p.r, touch, kSlots);
+    for (int q = 0; q < nt; ++q) {
+      const WallTouch& tc = touch[q];
+      const std::int32_t key = static_cast<std::int32_t>(w) * (1 << 24) + tc.feature;
+      // this feature's history if it was touched at the previous step, else a free slot
+      int slot = -1, free_slot = -1;
+      for (int s = 0; s < kSlots; ++s) {
+        const std::size_t idx = i * kSlots + static_cast<std::size_t>(s);
+        if (slot_key_[idx] == key && slot_stamp_[idx] == stamp - 1) { slot = s; break; }
+        if (free_slot < 0 && slot_stamp_[idx] < stamp - 1) free_slot = s;
+      }
+      if (slot < 0) {
+        // A contact sliding over a tooth tip passes face -> tip -> face: it is one contact, so it
+        // keeps its tangential spring (the normal turns continuously at the hand-over, and a
+        // face and its tip never touch at once). Any other new feature starts unloaded.
+        for (int s = 0; s < kSlots; ++s) {
+          const std::size_t idx = i * kSlots + static_cast<std::size_t>(s);
+          if (slot_stamp_[idx] == stamp - 1 && slot_key_[idx] >> 24 == static_cast<std::int32_t>(w) &&
+              tip_and_its_face(slot_key_[idx] & 0xFFFFFF, tc.feature)) {
+            slot = s;
+            slot_key_[idx] = key;
+            break;
+          }
+        }
+      }
+      if (slot < 0) {
+        if (free_slot < 0) continue;  // more than kSlots features at once: impossible for r < period
+        slot = free_slot;
+        slot_key_[i * kSlots + static_cast<std::size_t>(slot)] = key;
+        slot_xi_[i * kSlots + static_cast<std::size_t>(slot)] = 0.0;
+      }
+      const std::size_t idx = i * kSlots + static_cast<std::size_t>(slot);
+      slot_stamp_[idx] = stamp;
+      // normal from the wall point to the disc centre: the wall is body i, the disc body j
+      const double inv_d = 1.0 / tc.dist;
+      const double nx = (p.x - tc.px) * inv_d, ny = (p.y - tc.py) * inv_d;
+      const double delta = p.r - tc.dist;
+      if (delta > settings.max_overlap_fraction * p.r) { bad_i_ = ii; bad_j_ = -1; bad_bond_ = false; }
+      // The contact point is the middle of the overlap, at the arm a = r - delta/2 from the centre
+      // (the rule of disc pairs, contact/pair_kinematics.hpp); the slip velocity and the torque use
+      // the same arm, so the contact's power is fn delta_dot + ft vt. The wall translates without
+      // rotating, so any of its points moves at its velocity. Closing rate: along a face the
+      // distance changes at exactly -dv.n; at a tip (feature odd) the normal turns with the disc's
+      // motion about the tip, and the rate is the chord form of pair_kinematics.hpp, exact for
+      // d_{n-1} = d_n - dv dt (the tip moves with the wall).
+      const double rvx = p.vx - wl.vx, rvy = p.vy - wl.vy;
+      const double arm = p.r - 0.5 * delta;
+      double delta_dot = -(rvx * nx + rvy * ny);
+      if (tc.feature & 1) delta_dot += 0.5 * dt * inv_d * (rvx * rvx + rvy * rvy);
+      const double vt = -rvx * ny + rvy * nx - p.om * arm;
+      const double msq = 1.0 / std::sqrt(p.im);  // m_eff = m: the wall is rigid
+      const ContactForce c = law.force(pass, delta, delta_dot, vt, dt, msq, slot_xi_[idx]);
+      const double Fx = c.fn * nx - c.ft * ny, Fy = c.fn * ny + c.ft * nx;
+      force_[i].fx += Fx;
+      force_[i].fy += Fy;
+      force_[i].tq -= arm * c.ft;
+      wfx -= Fx;
+      wfy -= Fy;
+      contacts += c.fn > 0 && !discs.glued[i];
+      if (c.friction_work > 0) {
+        discs.sliding_work[i] += c.friction_work;
+        sliding += c.friction_work;
+      }
+      friction += c.friction_dissipation;
+      viscous += c.viscous_work;
+    }
+  }
+  wl.fx = wfx;
+  wl.fy = wfy;
+  wl.contacts = contacts + wl.glued_partners;
+  friction_sum = friction;
+  sliding_sum = sliding;
+  viscous_sum = viscous;
 }
 
 void Simulation::add_glued_forces_and_wall_work() {

@@ -1,6 +1,8 @@
 #include "snapshot/vtk_forces.hpp"
 
 #include <cmath>
+#include <utility>
+#include <variant>
 
 #include "io/vtk_lines.hpp"
 #include "sim/simulation.hpp"
@@ -29,15 +31,16 @@ std::string vtk_force_chains(const Simulation& sim, double time_s) {
   const auto& start = sim.neighbours().start();
   const auto& partner = sim.neighbours().partner();
   const auto& xi = sim.neighbours().history();
-  const ContactLaw& law = sim.settings.disc_law;
   for (std::size_t i = 0; i < d.size(); ++i)
     for (std::int32_t k = start[i]; k < start[i + 1]; ++k) {
       const std::size_t j = static_cast<std::size_t>(partner[static_cast<std::size_t>(k)]);
       const double dx = image_dx(i, j), dy = d.y[j] - d.y[i];
       const double overlap = d.radius[i] + d.radius[j] - std::hypot(dx, dy);
       if (overlap <= 0) continue;
-      add(0, d.id[i], d.id[j], -1, law.kn * overlap, law.kt * std::abs(xi[static_cast<std::size_t>(k)]), d.x[i], d.y[i], d.x[i] + dx,
-          d.y[i] + dy);
+      const double x = xi[static_cast<std::size_t>(k)];
+      const auto [fn, ft] = std::visit([&](const auto& l) { return std::pair(l.normal_spring_force(overlap), l.tangential_spring_force(x)); },
+                                       sim.settings.disc_law);
+      add(0, d.id[i], d.id[j], -1, fn, ft, d.x[i], d.y[i], d.x[i] + dx, d.y[i] + dy);
     }
   const Bonds& b = sim.bonds;
   for (std::size_t k = 0; k < b.size(); ++k) {
@@ -50,7 +53,7 @@ std::string vtk_force_chains(const Simulation& sim, double time_s) {
     for (std::size_t i = 0; i < d.size(); ++i) {
       const int n = wall_touches(sim.walls[w], width, d.x[i], d.y[i], d.radius[i], touch, kMaxTouches);
       for (int q = 0; q < n; ++q)
-        add(2, d.id[i], -1, static_cast<int>(w), sim.walls[w].law.kn * (d.radius[i] - touch[q].dist), 0.0, d.x[i], d.y[i], touch[q].px,
+        add(2, d.id[i], -1, static_cast<int>(w), std::visit([&](const auto& l) { return l.normal_spring_force(d.radius[i] - touch[q].dist); }, sim.walls[w].law), 0.0, d.x[i], d.y[i], touch[q].px,
             touch[q].py);
     }
   if (l.offsets.empty())  // the arrays exist in every frame, so that ParaView keeps them across time

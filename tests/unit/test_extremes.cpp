@@ -79,7 +79,7 @@ BOOST_AUTO_TEST_CASE(friction_0_and_10) {
     } else {
       // mu = 10 never reaches Coulomb's limit while the discs press: no sliding work (Eq. 2), the
       // contact only sticks. When the normal force returns to zero the tangential spring still
-      // holds energy, which the audit books as frictional dissipation (contact/contact_law.hpp):
+      // holds energy, which the audit books as frictional dissipation (contact/linear_spring_law.hpp):
       // at most the peak stored tangential energy kt xi^2 / 2 <= (mu fn_max)^2 / (2 kt) -- here far
       // below it, a small fraction of the impact energy.
       BOOST_TEST(sim.ledger.sliding_work == 0.0);

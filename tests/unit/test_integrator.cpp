@@ -27,11 +27,11 @@ Wall floor_wall(double kn, double kt, double mu, double zeta) {
   w.shape = WallShape::flat;
   w.nx = 0;
   w.ny = 1;
-  w.law.kn = kn;
-  w.law.kt = kt;
-  w.law.mu = mu;
-  w.law.zeta_n = zeta;
-  w.law.zeta_t = zeta;
+  linear_law(w.law).kn = kn;
+  linear_law(w.law).kt = kt;
+  linear_law(w.law).mu = mu;
+  linear_law(w.law).zeta_n = zeta;
+  linear_law(w.law).zeta_t = zeta;
   return w;
 }
 
@@ -42,11 +42,11 @@ Simulation busy_scene(std::uint32_t seed) {
   const int teeth = 6;
   sim.settings.periodic_width = teeth * P;
   sim.settings.gy = -9.81;
-  sim.settings.disc_law.kn = 1e4;
-  sim.settings.disc_law.kt = 8e3;
-  sim.settings.disc_law.mu = 0.4;
-  sim.settings.disc_law.zeta_n = 0.2;
-  sim.settings.disc_law.zeta_t = 0.2;
+  linear_law(sim.settings.disc_law).kn = 1e4;
+  linear_law(sim.settings.disc_law).kt = 8e3;
+  linear_law(sim.settings.disc_law).mu = 0.4;
+  linear_law(sim.settings.disc_law).zeta_n = 0.2;
+  linear_law(sim.settings.disc_law).zeta_t = 0.2;
   sim.settings.skin = 0.3 * R;
   Wall w;
   w.name = "saw";

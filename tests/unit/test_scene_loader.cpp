@@ -142,11 +142,11 @@ BOOST_AUTO_TEST_CASE(base_scene_loads_with_the_documented_defaults) {
   // [material]
   BOOST_TEST(s.density == 2650.0);
   BOOST_TEST(s.settings.thickness == 1e-3);
-  BOOST_TEST(s.settings.disc_law.kn == 1.2e6);
-  BOOST_TEST(s.settings.disc_law.kt == 1.0e6);
-  BOOST_TEST(s.settings.disc_law.mu == 0.4);
-  BOOST_TEST(s.settings.disc_law.zeta_n == 0.1);
-  BOOST_TEST(s.settings.disc_law.zeta_t == 0.1);  // tangential_damping_ratio defaults to damping_ratio
+  BOOST_TEST(linear_law(s.settings.disc_law).kn == 1.2e6);
+  BOOST_TEST(linear_law(s.settings.disc_law).kt == 1.0e6);
+  BOOST_TEST(linear_law(s.settings.disc_law).mu == 0.4);
+  BOOST_TEST(linear_law(s.settings.disc_law).zeta_n == 0.1);
+  BOOST_TEST(linear_law(s.settings.disc_law).zeta_t == 0.1);  // tangential_damping_ratio defaults to damping_ratio
   // discs
   BOOST_REQUIRE_EQUAL(s.discs.size(), 2u);
   BOOST_TEST(s.discs[0].x == 0.0);
@@ -170,15 +170,15 @@ BOOST_AUTO_TEST_CASE(base_scene_loads_with_the_documented_defaults) {
   BOOST_TEST(w.vy == 0.0);
   BOOST_TEST(w.nx == 0.0);
   BOOST_TEST(w.ny == 1.0);
-  BOOST_TEST(w.law.kn == s.settings.disc_law.kn);
-  BOOST_TEST(w.law.kt == s.settings.disc_law.kt);
-  BOOST_TEST(w.law.mu == s.settings.disc_law.mu);
-  BOOST_TEST(w.law.zeta_n == s.settings.disc_law.zeta_n);
-  BOOST_TEST(w.law.zeta_t == s.settings.disc_law.zeta_t);
+  BOOST_TEST(linear_law(w.law).kn == linear_law(s.settings.disc_law).kn);
+  BOOST_TEST(linear_law(w.law).kt == linear_law(s.settings.disc_law).kt);
+  BOOST_TEST(linear_law(w.law).mu == linear_law(s.settings.disc_law).mu);
+  BOOST_TEST(linear_law(w.law).zeta_n == linear_law(s.settings.disc_law).zeta_n);
+  BOOST_TEST(linear_law(w.law).zeta_t == linear_law(s.settings.disc_law).zeta_t);
   BOOST_TEST(!w.glue_touching);
   // no bonds; bond law defaults to the material
   BOOST_TEST(s.bonds.empty());
-  BOOST_TEST(s.bond_law.kn == s.settings.disc_law.kn);
+  BOOST_TEST(s.bond_law.kn == linear_law(s.settings.disc_law).kn);
   // [checks], [neighbours], [output] defaults
   BOOST_TEST(s.settings.max_overlap_fraction == 0.5);
   BOOST_TEST(s.settings.max_energy_growth == 100.0);
@@ -227,8 +227,8 @@ BOOST_AUTO_TEST_CASE(optional_tables_are_read) {
   BOOST_TEST(!s.settings.sort_discs);
   BOOST_TEST(s.output_interval == 7);
   BOOST_TEST(s.state_times.size() == 2u);
-  BOOST_TEST(s.settings.disc_law.zeta_t == 0.3);
-  BOOST_TEST(s.walls[0].law.zeta_t == 0.3);  // the wall inherits the material's tangential ratio
+  BOOST_TEST(linear_law(s.settings.disc_law).zeta_t == 0.3);
+  BOOST_TEST(linear_law(s.walls[0].law).zeta_t == 0.3);  // the wall inherits the material's tangential ratio
 }
 
 BOOST_AUTO_TEST_CASE(integers_accepted_for_numbers_and_normal_normalised) {

@@ -298,22 +298,22 @@ BOOST_AUTO_TEST_CASE(disc_settles_in_a_valley) {
       const double g = 9.81, rho = 2650, thick = 1e-3;
       sim.settings.periodic_width = kW;
       sim.settings.gy = -g;
-      sim.settings.disc_law.kn = 1e3;
-      sim.settings.disc_law.kt = 1e3;
-      sim.settings.disc_law.mu = mu;
+      linear_law(sim.settings.disc_law).kn = 1e3;
+      linear_law(sim.settings.disc_law).kt = 1e3;
+      linear_law(sim.settings.disc_law).mu = mu;
       sim.settings.skin = 0.5 * kR;
       Wall w = saw();
       w.name = "saw";
-      w.law.kn = 1e3;
-      w.law.kt = 8e2;
-      w.law.mu = mu;
-      w.law.zeta_n = 0.5;
-      w.law.zeta_t = 0.5;
+      linear_law(w.law).kn = 1e3;
+      linear_law(w.law).kt = 8e2;
+      linear_law(w.law).mu = mu;
+      linear_law(w.law).zeta_n = 0.5;
+      linear_law(w.law).zeta_t = 0.5;
       sim.walls.push_back(w);
       const int valley = 5;
       sim.discs.add(valley * kP, kR * kS2 + 2e-6, kR, rho, thick);
       const double m = sim.discs.mass[0];
-      const double omega = std::sqrt(w.law.kn / m);
+      const double omega = std::sqrt(linear_law(w.law).kn / m);
       sim.settings.dt = 0.05 * 2 / omega;
       sim.initialise();
       const long steps = static_cast<long>(2000 * 2 * M_PI / omega / sim.settings.dt);  // many periods
@@ -330,12 +330,12 @@ BOOST_AUTO_TEST_CASE(disc_settles_in_a_valley) {
       const auto t = touches(sim.walls[0], kW, sim.discs.x[0], sim.discs.y[0], kR);
       BOOST_REQUIRE_EQUAL(t.size(), 2u);
       BOOST_TEST((features(t) == std::vector<int>{2 * (2 * (valley - 1) + 1), 2 * (2 * valley)}));
-      const double f0 = w.law.kn * (kR - t[0].dist), f1 = w.law.kn * (kR - t[1].dist);
+      const double f0 = linear_law(w.law).kn * (kR - t[0].dist), f1 = linear_law(w.law).kn * (kR - t[1].dist);
       BOOST_TEST(f0 > 0.0);
       BOOST_TEST(f0 == f1, tt::tolerance(1e-6));
       double sx = 0, sy = 0;
       for (const auto& x : t) {
-        const double fn = w.law.kn * (kR - x.dist);
+        const double fn = linear_law(w.law).kn * (kR - x.dist);
         sx += fn * (sim.discs.x[0] - x.px) / x.dist;
         sy += fn * (sim.discs.y[0] - x.py) / x.dist;
       }

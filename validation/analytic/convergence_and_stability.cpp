@@ -23,10 +23,10 @@ double overlap_error(double zeta, int steps_per_period) {
   Scene s = load_validation_scene("analytic/scenes/disc_onto_flat_wall.toml");
   const double g = 1e5;  // a strong body force, so the static overlap is well resolved in double precision
   s.settings.gy = -g;
-  s.settings.disc_law.zeta_n = s.settings.disc_law.zeta_t = zeta;
+  linear_law(s.settings.disc_law).zeta_n = linear_law(s.settings.disc_law).zeta_t = zeta;
   s.walls[0].law = s.settings.disc_law;
   const double r = s.discs[0].radius, m = s.density * M_PI * r * r * s.settings.thickness;
-  const double omega = std::sqrt(s.settings.disc_law.kn / m), ds = m * g / s.settings.disc_law.kn, A = 0.5 * ds;
+  const double omega = std::sqrt(linear_law(s.settings.disc_law).kn / m), ds = m * g / linear_law(s.settings.disc_law).kn, A = 0.5 * ds;
   s.discs[0].x = 0;
   s.discs[0].y = r - (ds + A);
   s.discs[0].vy = 0;
@@ -76,8 +76,8 @@ struct StabilityRun {
 
 StabilityRun bonded_pair(double fraction, double zeta) {
   Scene s = load_validation_scene("analytic/scenes/bonded_pair.toml");
-  s.settings.disc_law.zeta_n = s.settings.disc_law.zeta_t = zeta;
-  s.bond_law = s.settings.disc_law;
+  linear_law(s.settings.disc_law).zeta_n = linear_law(s.settings.disc_law).zeta_t = zeta;
+  s.bond_law = linear_law(s.settings.disc_law);
   s.dt_fraction = fraction;
   s.duration = 1.0;  // capped by the step count below
   derive_time_step(s, 0);

@@ -22,14 +22,14 @@ void incline(CaseContext& c) {
   for (const Run run : {Run{"rolling", 20.0, 0.4, true}, Run{"sliding", 60.0, 0.2, false}}) {
     Scene s = load_validation_scene("analytic/scenes/disc_on_incline.toml");
     const double th = run.theta_deg * M_PI / 180.0;
-    s.settings.disc_law.mu = run.mu;
+    linear_law(s.settings.disc_law).mu = run.mu;
     Wall& w = s.walls[0];
     w.nx = -std::sin(th);
     w.ny = std::cos(th);
     w.law = s.settings.disc_law;
     const double r = s.discs[0].radius;
     const double m = s.density * M_PI * r * r * s.settings.thickness;
-    const double delta_static = m * g * std::cos(th) / s.settings.disc_law.kn;
+    const double delta_static = m * g * std::cos(th) / linear_law(s.settings.disc_law).kn;
     s.discs[0].x = (r - delta_static) * w.nx;
     s.discs[0].y = (r - delta_static) * w.ny;
     Simulation sim = build_simulation(s);
@@ -73,7 +73,7 @@ void incline(CaseContext& c) {
 void drag_sliding_work(CaseContext& c) {
   Scene s = load_validation_scene("analytic/scenes/disc_dragged_on_wall.toml");
   Simulation sim = build_simulation(s);
-  const double N = -s.walls[1].load_fy, mu = s.walls[0].law.mu, kt = s.walls[0].law.kt, v = s.walls[1].vx;
+  const double N = -s.walls[1].load_fy, mu = linear_law(s.walls[0].law).mu, kt = linear_law(s.walls[0].law).kt, v = s.walls[1].vx;
   const double t_onset = mu * N / (kt * v);
   double work_before_onset = 0;
   std::vector<std::vector<double>> rows;
@@ -92,7 +92,7 @@ void drag_sliding_work(CaseContext& c) {
   c.absolute("friction_dissipation", "frictional dissipation of the energy audit (trapezoidal in the force)", sim.ledger.friction,
              mu * N * s_slid, 0.5 * mu * N * v * s.settings.dt, "J", "closed form: W = mu N s",
              "the trapezoidal booking differs from |ft| d_delta_s only in the step the slip starts: at most (mu N / 2) v dt "
-             "(contact/contact_law.hpp)");
+             "(contact/linear_spring_law.hpp)");
   c.absolute("no_work_while_sticking", "sliding work before the spring reaches the Coulomb limit", work_before_onset, 0.0, 0.0, "J",
              "the contact sticks until kt v t = mu N (t = mu N / (kt v))", "exactly zero: work grows only while the contact slides");
   c.relative("normal_force", "normal force on the floor", -sim.walls[0].fy, N, 1e-9, "N", "static balance of the load-carrying wall", tol);

@@ -68,8 +68,8 @@ void momentum_balance(CaseContext& c) {
     }
     {
       Scene sc = load_validation_scene("analytic/scenes/spinning_cluster.toml");
-      sc.settings.disc_law.zeta_n = sc.settings.disc_law.zeta_t = zeta;
-      sc.bond_law = sc.settings.disc_law;
+      linear_law(sc.settings.disc_law).zeta_n = linear_law(sc.settings.disc_law).zeta_t = zeta;
+      sc.bond_law = linear_law(sc.settings.disc_law);
       derive_time_step(sc, 0);
       Simulation s = build_simulation(sc);
       record(c, "C5A." + z, "free C5A cluster spinning at 4e4 rad/s, zeta " + std::to_string(zeta).substr(0, 3), drift_over(s, 100000, 0));

@@ -15,7 +15,7 @@ namespace dem2d::systems {
 constexpr double kRho = 2650, kThick = 1e-3, kR = 1.5e-4, kK = 1.2e6;
 
 inline void set_material(Simulation& s, double zeta, double mu) {
-  s.settings.disc_law = ContactLaw{kK, kK, mu, zeta, zeta};
+  s.settings.disc_law = LinearSpringLaw{kK, kK, mu, zeta, zeta};
   s.bonds.kn = s.bonds.kt = kK;
   s.bonds.zeta_n = s.bonds.zeta_t = zeta;
   s.settings.skin = 0.3 * kR;

@@ -1,6 +1,6 @@
 // Analytic cases 1 and 2 of the solver-core issue: elastic and damped normal impacts.
 //
-// Linear spring-dashpot, no tension (contact/contact_law.hpp): m* d'' + c d' + kn d = 0 while the
+// Linear spring-dashpot, no tension (contact/linear_spring_law.hpp): m* d'' + c d' + kn d = 0 while the
 // force kn d + c d' is positive; omega0^2 = kn / m*, zeta = c / (2 sqrt(kn m*)).
 //   undamped: contact duration t_c = pi / omega0, peak overlap v / omega0, restitution 1;
 //   damped, the contact ends when the FORCE returns to zero (Schwager & Poschel 2007; derived
@@ -33,11 +33,11 @@ struct Outcome {
 // Two discs head-on (wall = false) or one disc onto a flat wall; dt = t_c / steps_per_contact.
 Outcome collide(bool wall, double zeta, int steps_per_contact) {
   Scene s = load_validation_scene(wall ? "analytic/scenes/disc_onto_flat_wall.toml" : "analytic/scenes/two_discs_head_on.toml");
-  s.settings.disc_law.zeta_n = s.settings.disc_law.zeta_t = zeta;
+  linear_law(s.settings.disc_law).zeta_n = linear_law(s.settings.disc_law).zeta_t = zeta;
   for (Wall& w : s.walls) w.law = s.settings.disc_law;
   const double m = s.density * M_PI * s.discs[0].radius * s.discs[0].radius * s.settings.thickness;
   const double m_eff = wall ? m : 0.5 * m;
-  const double omega0 = std::sqrt(s.settings.disc_law.kn / m_eff);
+  const double omega0 = std::sqrt(linear_law(s.settings.disc_law).kn / m_eff);
   set_time_step(s, (M_PI / omega0) / steps_per_contact);
   Simulation sim = build_simulation(s);
   Outcome o;
@@ -69,7 +69,7 @@ void normal_impact(CaseContext& c) {
     const std::string who = wall ? "disc_wall" : "disc_disc";
     Scene s = load_validation_scene(wall ? "analytic/scenes/disc_onto_flat_wall.toml" : "analytic/scenes/two_discs_head_on.toml");
     const double m = s.density * M_PI * s.discs[0].radius * s.discs[0].radius * s.settings.thickness;
-    const double omega0 = std::sqrt(s.settings.disc_law.kn / (wall ? m : 0.5 * m));
+    const double omega0 = std::sqrt(linear_law(s.settings.disc_law).kn / (wall ? m : 0.5 * m));
     const Outcome o = collide(wall, 0.0, 50);
     const std::string src = "closed form, undamped linear spring (omega0^2 = kn/m_eff, m_eff = " + std::string(wall ? "m" : "m/2") + ")";
     const std::string tol = "issue 'solver core' case 1: within 0.5 % at dt = t_c/50";
@@ -106,7 +106,7 @@ void damped_restitution(CaseContext& c) {
       }
       Scene s = load_validation_scene(wall ? "analytic/scenes/disc_onto_flat_wall.toml" : "analytic/scenes/two_discs_head_on.toml");
       const double m = s.density * M_PI * s.discs[0].radius * s.discs[0].radius * s.settings.thickness;
-      const double omega0 = std::sqrt(s.settings.disc_law.kn / (wall ? m : 0.5 * m));
+      const double omega0 = std::sqrt(linear_law(s.settings.disc_law).kn / (wall ? m : 0.5 * m));
       rows.push_back({wall ? 1.0 : 0.0, zeta, e, e50, e_ref, (fine.rec.t_end - fine.rec.t_start) * omega0, duration_no_tension(zeta, omega0) * omega0});
     }
   }

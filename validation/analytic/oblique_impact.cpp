@@ -19,12 +19,12 @@ namespace {
 void oblique_impact(CaseContext& c) {
   {
     Scene s = load_validation_scene("analytic/scenes/disc_onto_flat_wall.toml");
-    const double vn = 0.2, mu = s.settings.disc_law.mu, r = s.discs[0].radius, e = 1.0;
+    const double vn = 0.2, mu = linear_law(s.settings.disc_law).mu, r = s.discs[0].radius, e = 1.0;
     const double omega0 = 5.0 * 3.0 * mu * (1 + e) * vn / r;  // five times the gross-sliding threshold
     s.discs[0].vy = -vn;
     s.discs[0].omega = omega0;
     const double m = s.density * M_PI * r * r * s.settings.thickness;
-    set_time_step(s, M_PI * std::sqrt(m / s.settings.disc_law.kn) / 100.0);  // 100 steps per contact
+    set_time_step(s, M_PI * std::sqrt(m / linear_law(s.settings.disc_law).kn) / 100.0);  // 100 steps per contact
     Simulation sim = build_simulation(s);
     sim.advance(s.steps);
     sim.observe();

@@ -190,7 +190,7 @@ struct DragBreak {
 DragBreak drag_until_break(double size_scale) {
   Scene s = load_validation_scene("clusters/scenes/dragged_cluster.toml");
   const clusters::ClusterType& ct = *clusters::find_cluster_type("C3");
-  const double N = -s.walls[1].load_fy, kn = s.walls[0].law.kn;
+  const double N = -s.walls[1].load_fy, kn = linear_law(s.walls[0].law).kn;
   // place the cluster so that its lowest disc (3, apex down) overlaps the floor by N / kn
   s.discs.clear();
   s.bonds.clear();
@@ -226,8 +226,8 @@ DragBreak drag_until_break(double size_scale) {
   const double x0 = sim.walls[1].dx_total;
   DragBreak out;
   out.N = N;
-  out.mu = s.walls[0].law.mu;
-  out.mu_N_over_kt = out.mu * N / s.walls[0].law.kt;
+  out.mu = linear_law(s.walls[0].law).mu;
+  out.mu_N_over_kt = out.mu * N / linear_law(s.walls[0].law).kt;
   out.threshold = s.damage.W0 * M_PI * r * r * s.settings.thickness;
   for (long k = 0; k < 10 * s.steps && sim.break_events.empty(); ++k) {
     sim.step();

@@ -48,9 +48,9 @@ constexpr double kRecommended = 0.2;     // upper end of the documented dt_fract
 constexpr double kPackingMargin = 1.5;
 
 void set_damping(Scene& s, double zeta) {
-  s.settings.disc_law.zeta_n = s.settings.disc_law.zeta_t = zeta;
+  linear_law(s.settings.disc_law).zeta_n = linear_law(s.settings.disc_law).zeta_t = zeta;
   s.bond_law.zeta_n = s.bond_law.zeta_t = zeta;
-  for (Wall& w : s.walls) w.law.zeta_n = w.law.zeta_t = zeta;
+  for (Wall& w : s.walls) linear_law(w.law).zeta_n = linear_law(w.law).zeta_t = zeta;
 }
 
 // ---- (a) the bonded pair
@@ -73,8 +73,8 @@ const PairVariant kPairs[] = {{"pair_normal", "bonded pair, kt = kn/10 (normal m
 // then calls stable: that is not the linear stability the closed form describes.
 Scene pair_scene(const PairVariant& v, double zeta) {
   Scene s = load_validation_scene("analytic/scenes/bonded_pair.toml");
-  s.settings.disc_law.kt = v.kt_over_kn * s.settings.disc_law.kn;
-  s.bond_law = s.settings.disc_law;
+  linear_law(s.settings.disc_law).kt = v.kt_over_kn * linear_law(s.settings.disc_law).kn;
+  s.bond_law = linear_law(s.settings.disc_law);
   DiscSpec &a = s.discs[0], &b = s.discs[1];
   const bool normal = v.kt_over_kn < 1;
   a.vx = normal ? 0.01 : 0.0;
@@ -143,7 +143,7 @@ bool packing_unstable(const Packing& p, double zeta, double fraction) {
   sim.settings.disc_law = s.settings.disc_law;
   sim.settings.energy_check_interval = 0;
   sim.bonds.zeta_n = sim.bonds.zeta_t = zeta;
-  for (Wall& w : sim.walls) w.law.zeta_n = w.law.zeta_t = zeta;
+  for (Wall& w : sim.walls) linear_law(w.law).zeta_n = linear_law(w.law).zeta_t = zeta;
   // A perturbation of every degree of freedom (1 mm/s, seeded): the unstable mode must be excited.
   std::mt19937 rng(12345);
   std::uniform_real_distribution<double> u(-1e-3, 1e-3);
