@@ -26,42 +26,61 @@ long parse_count(const std::string& option, const std::string& text, long lo, lo
   return v;
 }
 
+// One timed scene: its prepared state and every round's timing of the same steps from it, the
+// kernel alone (no energy audit, as LAMMPS's gran/hooke/history runs) and with the audit's
+// dissipation bookkeeping (every scene's default).
 struct BenchEntry {
   std::string scene;  // "discs" or "clusters-C5A"
+  Simulation state;
   double width = 0;
   std::size_t bonds = 0, clusters = 0;  // at the start of the timing
-  bench::BenchTiming kernel, audited;
+  std::vector<bench::BenchTiming> kernel_rounds, audited_rounds;
+  bench::BenchTiming kernel, audited;  // the best (least CPU) of the rounds
 };
 
-// The best (least CPU) of `repeats` timings of the same steps from the same state.
-bench::BenchTiming best_of(const Simulation& state, bool energy_audit, long steps, int repeats) {
-  bench::BenchTiming best;
-  for (int r = 0; r < repeats; ++r) {
-    Simulation sim = state;
-    sim.settings.energy_audit = energy_audit;
-    const bench::BenchTiming t = bench::time_steps(sim, steps);
-    if (r == 0 || t.cpu_s < best.cpu_s) best = t;
-  }
-  return best;
-}
-
-// The same steps from the same state: the kernel alone (no energy audit, as LAMMPS's
-// gran/hooke/history runs) and with the audit's dissipation bookkeeping (every scene's default).
-BenchEntry time_both(const std::string& scene, const Simulation& sim, long steps, int repeats) {
+BenchEntry prepared(const std::string& scene, Simulation sim) {
   BenchEntry e;
   e.scene = scene;
   e.width = sim.settings.periodic_width;
   e.bonds = sim.bonds.size();
   e.clusters = sim.clusters.alive_count();
-  e.kernel = best_of(sim, false, steps, repeats);
-  e.audited = best_of(sim, true, steps, repeats);
+  e.state = std::move(sim);
+  return e;
+}
+
+bench::BenchTiming time_once(const Simulation& state, bool energy_audit, long steps) {
+  Simulation sim = state;
+  sim.settings.energy_audit = energy_audit;
+  return bench::time_steps(sim, steps);
+}
+
+bench::BenchTiming least_cpu(const std::vector<bench::BenchTiming>& rounds) {
+  return *std::min_element(rounds.begin(), rounds.end(), [](const auto& a, const auto& b) { return a.cpu_s < b.cpu_s; });
+}
+
+void print_entry(const BenchEntry& e) {
   const bench::BenchTiming& t = e.kernel;
+  const std::string& scene = e.scene;
   std::printf("%-12s N = %6d  width = %5.2f mm  steps = %ld  cpu = %.3f s  particle-steps/s = %.2f M (with energy audit %.2f M)  "
               "contacts/disc = %.2f  listed pairs/disc = %.2f  rebuilds = %ld\n",
               scene.c_str(), t.discs, e.width * 1e3, t.steps, t.cpu_s, t.particle_steps_per_s / 1e6, e.audited.particle_steps_per_s / 1e6,
               t.contacts_per_disc, t.listed_pairs_per_disc, t.rebuilds);
   std::fflush(stdout);
-  return e;
+}
+
+// The rounds interleave the scenes (round r times every scene once, in both modes), so a drift of
+// the machine's speed reaches every scene alike and round r's timings of two scenes are a pair.
+void time_in_rounds(std::vector<BenchEntry>& entries, long steps, int repeats) {
+  for (int r = 0; r < repeats; ++r)
+    for (BenchEntry& e : entries) {
+      e.kernel_rounds.push_back(time_once(e.state, false, steps));
+      e.audited_rounds.push_back(time_once(e.state, true, steps));
+    }
+  for (BenchEntry& e : entries) {
+    e.kernel = least_cpu(e.kernel_rounds);
+    e.audited = least_cpu(e.audited_rounds);
+    print_entry(e);
+  }
 }
 
 void write_bench_state(const std::string& dir, const Simulation& sim, const bench::BenchSpec& spec) {
@@ -151,14 +170,15 @@ int command_bench(const std::vector<std::string>& args) {
       sim = bench::prepare_bench_packing(spec, true);
       if (!write_state.empty()) write_bench_state(write_state, sim, spec);
     }
-    entries.push_back(time_both("discs", sim, steps, repeats));
+    entries.push_back(prepared("discs", std::move(sim)));
   }
+  if (clusters) entries.push_back(prepared("clusters-C5A", cluster_scene(cluster_spec, write_state)));
+  time_in_rounds(entries, steps, repeats);
   Json j;
   j.begin_object().field("benchmark", "dem2d bench");
   if (clusters) {
-    Simulation sim = cluster_scene(cluster_spec, write_state);
-    entries.push_back(time_both("clusters-C5A", sim, steps, repeats));
-    // the cluster scene against the plain-disc kernel at the nearest N of the same run
+    // the cluster scene against the plain-disc kernel at the nearest N of the same run: the ratio of
+    // the two bests, and round by round (the timings of one round are a pair)
     const BenchEntry& c = entries.back();
     const BenchEntry* nearest = nullptr;
     for (const BenchEntry& e : entries)
@@ -166,10 +186,20 @@ int command_bench(const std::vector<std::string>& args) {
     if (nearest) {
       const double r = c.kernel.particle_steps_per_s / nearest->kernel.particle_steps_per_s;
       const double ra = c.audited.particle_steps_per_s / nearest->audited.particle_steps_per_s;
-      std::printf("clusters-C5A / discs at N = %d: particle-steps/s ratio %.3f (with energy audit %.3f)\n", nearest->kernel.discs, r, ra);
+      std::vector<double> rounds;
+      for (std::size_t k = 0; k < c.kernel_rounds.size(); ++k)
+        rounds.push_back(c.kernel_rounds[k].particle_steps_per_s / nearest->kernel_rounds[k].particle_steps_per_s);
+      std::vector<double> sorted = rounds;
+      std::sort(sorted.begin(), sorted.end());
+      const std::size_t m = sorted.size();
+      const double median = m % 2 ? sorted[m / 2] : 0.5 * (sorted[m / 2 - 1] + sorted[m / 2]);
+      std::printf("clusters-C5A / discs at N = %d: particle-steps/s ratio %.3f of the bests (with energy audit %.3f); round by round median %.3f, %.3f to %.3f over %zu rounds\n",
+                  nearest->kernel.discs, r, ra, median, sorted.front(), sorted.back(), m);
       j.begin_object("cluster_to_disc_ratio").field("scene", c.scene).field("discs", c.kernel.discs).field("reference_scene", "discs");
       j.field("reference_discs", nearest->kernel.discs).field("particle_steps_per_s_ratio", r).field("particle_steps_per_s_ratio_with_energy_audit", ra);
-      j.end_object();
+      j.field("median_of_rounds", median).begin_array("per_round");
+      for (double x : rounds) j.field("", x);
+      j.end_array().end_object();
     }
   }
   j.begin_array("results");

@@ -27,8 +27,9 @@ const char* kBench =
     "                   [--state FILE] [--json FILE] [--write-state DIR]\n"
     "  Throughput benchmark: particle-steps per second of settled packings of N discs (default\n"
     "  700,2700,10800) and of the paper's C5A dense constant-stress damage case (G grains, default 500),\n"
-    "  the kernel alone and with the energy audit (best of R timings from the same state, default 1),\n"
-    "  and the cluster-to-disc ratio at the nearest N;\n"
+    "  the kernel alone and with the energy audit (best of R rounds from the same states, default 1;\n"
+    "  a round times every scene once), and the cluster-to-disc ratio at the nearest N, of the bests\n"
+    "  and round by round;\n"
     "  --state times a given disc-state file, --write-state writes the settled packings and the\n"
     "  cluster scene's prepared sample, --json writes the results.\n";
 const char* kClusters =

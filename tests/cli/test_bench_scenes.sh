@@ -9,7 +9,7 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 "$dem2d" bench --n 150,300 --steps 300 --repeats 2 --cluster-grains 50 --json "$tmp/bench.json" --write-state "$tmp/states" \
   > "$tmp/out" 2> "$tmp/err" || { cat "$tmp/err"; fail "dem2d bench exit code $?"; }
-grep -q "^clusters-C5A / discs at N = 300: particle-steps/s ratio" "$tmp/out" || fail "the ratio is not printed"
+grep -q "^clusters-C5A / discs at N = 300: particle-steps/s ratio .* round by round median" "$tmp/out" || fail "the ratio is not printed"
 [ -f "$tmp/states/clusters-C5A/prep/state_final.csv" ] && [ -f "$tmp/states/clusters-C5A/prep/clusters_final.toml" ] \
   || fail "--write-state does not keep the cluster scene's prepared sample"
 python3 - "$tmp/bench.json" <<'PY' || fail "bench.json"
@@ -32,6 +32,11 @@ assert q["scene"] == "clusters-C5A" and q["reference_discs"] == 300 and q["discs
 assert abs(q["particle_steps_per_s_ratio"] - c["particle_steps_per_s"] / d[1]["particle_steps_per_s"]) < 1e-9 * q["particle_steps_per_s_ratio"]
 assert abs(q["particle_steps_per_s_ratio_with_energy_audit"]
            - c["particle_steps_per_s_with_energy_audit"] / d[1]["particle_steps_per_s_with_energy_audit"]) < 1e-9 * q["particle_steps_per_s_ratio_with_energy_audit"]
+# round by round: one paired ratio per repeat; the best of each scene can be from different rounds,
+# so the ratio of the bests need not be one of them, but the median lies within the rounds' range
+rounds = q["per_round"]
+assert len(rounds) == 2 and all(x > 0 and math.isfinite(x) for x in rounds), rounds
+assert min(rounds) <= q["median_of_rounds"] <= max(rounds) and abs(q["median_of_rounds"] - sum(rounds) / 2) < 1e-12 * q["median_of_rounds"], q
 PY
 # the bench's shear scene is the paper's C5A dense constant-stress damage case (validation/shear/make_scenes.py)
 # but for the sample's mass, which scales with the 50 grains of this run; its preparation has the paper's
