@@ -15,6 +15,11 @@ CASES ?=
 CAMPAIGN ?=
 PROFILE ?=
 SCENES ?= validation/shear/scenes
+# The V&V side's Python steps are modules of one package tree rooted here (validation, reports,
+# workflow, tests), run as `python3 -m validation.shear.shear_report ...`; the run-folder reader
+# python/dem2d sits beside it. This is where make sets their path (CTest: tests/CMakeLists.txt,
+# campaign jobs: workflow/Snakefile; docs/architecture.md, "Outside the solver").
+export PYTHONPATH := $(CURDIR):$(CURDIR)/python
 
 .PHONY: all deps build report test bench bench-parts sanitize fuzz clean campaign test-cluster paper paper-report bless trade-study study
 FUZZ_SECONDS ?= 60
@@ -38,10 +43,10 @@ report: build
 	  if [ -z "$(CASES)" ] || echo "$(CASES)" | grep -q shear; then \
 	    for c in quick w0-sweep; do SCENES=$(SCENES) CAMPAIGN_REPORT=no bash workflow/run_campaign.sh $$c --cores $(JOBS) > reports/latest/campaign_$$c.log 2>&1 \
 	      || { echo "make report: the $$c campaign failed (reports/latest/campaign_$$c.log)"; status=1; }; done; \
-	    python3 validation/shear/shear_report.py --runs runs/quick --profile quick --report reports/latest --dem2d $(BUILD)/bin/dem2d \
+	    python3 -m validation.shear.shear_report --runs runs/quick --profile quick --report reports/latest --dem2d $(BUILD)/bin/dem2d \
 	      --w0-runs runs/w0-sweep || status=1; \
 	  fi; \
-	  python3 reports/make_report.py reports/latest || status=1; \
+	  python3 -m reports.make_report reports/latest || status=1; \
 	  python3 scripts/report_verdict.py reports/latest || status=1; exit $$status
 
 test: build
@@ -57,21 +62,21 @@ campaign: build
 # ends with the campaign's total CPU time and particle-steps (workflow/summarize.py --totals)
 paper:
 	@$(MAKE) --no-print-directory campaign CAMPAIGN=paper; status=$$?; \
-	  python3 workflow/summarize.py --totals runs/paper/campaign_summary.json || status=1; exit $$status
+	  python3 -m workflow.summarize --totals runs/paper/campaign_summary.json || status=1; exit $$status
 
 # a report of the paper campaign alone (after make paper): reports/paper/index.html, and provenance.csv
 # (workflow/provenance_table.py: every case's status, commit, binary and scene hashes, CPU time)
 paper-report:
 	@mkdir -p reports/paper && rm -f reports/paper/results.json
-	@python3 validation/shear/shear_report.py --runs runs/paper --profile paper --report reports/paper --dem2d $(BUILD)/bin/dem2d; \
-	  status=$$?; python3 workflow/provenance_table.py --scenes $(SCENES)/paper --runs runs/paper --out reports/paper/provenance.csv || status=1; \
-	  python3 reports/make_report.py reports/paper && exit $$status
+	@python3 -m validation.shear.shear_report --runs runs/paper --profile paper --report reports/paper --dem2d $(BUILD)/bin/dem2d; \
+	  status=$$?; python3 -m workflow.provenance_table --scenes $(SCENES)/paper --runs runs/paper --out reports/paper/provenance.csv || status=1; \
+	  python3 -m reports.make_report reports/paper && exit $$status
 
 # accept the current results as the golden regression values (review the report first): the small
 # golden scenes (tests/golden/golden.py, CTest label golden) and the quick campaign's metrics
 bless: build
 	@python3 tests/golden/golden.py bless --dem2d $(BUILD)/bin/dem2d
-	@if [ -d runs/quick ]; then python3 validation/shear/golden.py --bless --runs runs/quick --profile quick; \
+	@if [ -d runs/quick ]; then python3 -m validation.shear.golden --bless --runs runs/quick --profile quick; \
 	  else echo "bless: no runs/quick (make report first) -- the quick-campaign metrics were not blessed"; fi
 
 # the trade-study campaign (validation/trade/make_trade_scenes.py: paired seed ensembles, about 1.1
@@ -82,21 +87,21 @@ bless: build
 # when solver/scene/step_presets.hpp disagrees with the derived presets, which it prints).
 trade-study: build
 	@test -f reports/latest/results.json || { echo "make trade-study: no reports/latest/results.json: run make report first"; exit 2; }
-	@python3 validation/trade/make_trade_scenes.py --check
-	@python3 validation/trade/make_trade_scenes.py --cost
+	@python3 -m validation.trade.make_trade_scenes --check
+	@python3 -m validation.trade.make_trade_scenes --cost
 	@SCENES=$(SCENES) bash workflow/run_campaign.sh trade-study --cores $(JOBS) > reports/latest/campaign_trade-study.log 2>&1 \
 	  || echo "make trade-study: not every case completed (reports/latest/campaign_trade-study.log); the report says which"; \
-	  status=0; python3 validation/trade/trade_report.py --runs runs/trade-study --report reports/latest || status=$$?; \
-	  python3 reports/make_report.py reports/latest && exit $$status
+	  status=0; python3 -m validation.trade.trade_report --runs runs/trade-study --report reports/latest || status=$$?; \
+	  python3 -m reports.make_report reports/latest && exit $$status
 
 # the reproduction study (validation/study/make_study_scenes.py: about 3.7 CPU-hours, --cost), then its
 # scorecard and report reports/study/ (validation/study/study_report.py). The campaign's exit status is
 # not the verdict: a case that did not complete is named in the report and its claims are 'not tested'.
 study: build
-	@python3 validation/study/make_study_scenes.py --check
+	@python3 -m validation.study.make_study_scenes --check
 	@SCENES=$(SCENES) bash workflow/run_campaign.sh study $(if $(PROFILE),--profile $(abspath $(PROFILE)),--cores $(JOBS)) \
 	  || echo "make study: not every case completed (runs/study/campaign_summary.md); the report says which"
-	@python3 validation/study/study_report.py --runs runs/study --report reports/study
+	@python3 -m validation.study.study_report --runs runs/study --report reports/study
 
 test-cluster: build
 	@bash scripts/install_deps.sh --cluster

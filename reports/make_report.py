@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """dem2d report assembler: results.json -> figures (gnuplot) -> index.html + report.md.
 
-Usage (from anywhere):
-    python3 reports/make_report.py REPORT_DIR
+Usage (from the repository root, or anywhere with it on PYTHONPATH: docs/architecture.md "Outside the solver"):
+    python3 -m reports.make_report REPORT_DIR
 
 Reads REPORT_DIR/results.json (written by the C++ validation runner; schema below,
 validated by results_schema.py), renders every figure with gnuplot into
@@ -46,9 +46,8 @@ import subprocess
 import sys
 from pathlib import Path
 
-import report_html
-import report_markdown
-from results_schema import ResultsError, is_number, load_results
+from reports import report_html, report_markdown
+from reports.results_schema import ResultsError, is_number, load_results
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 PREAMBLE = REPO_ROOT / "reports" / "figures" / "preamble.gp"

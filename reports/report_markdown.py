@@ -7,7 +7,7 @@ escaped so that ids like a_b_c or a note "x < y | z" show literally.
 
 import re
 
-from report_html import plural
+from reports.report_html import plural
 
 # Verdict class -> a badge shown in the verdict column (Markdown tables have no colour).
 BADGE = {"pass": "\u2705 ", "fail": "\u274c ", "differ": "\u26a0\ufe0f ", "info": "\u2139\ufe0f ",

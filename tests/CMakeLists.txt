@@ -13,18 +13,18 @@ endforeach()
 
 # The report assembler (Python standard library + gnuplot).
 add_test(NAME report.make_report
-         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/report -p "test_*.py"
+         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/report -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(report.make_report PROPERTIES LABELS "report;fast" TIMEOUT 300)
 
 # the speed/accuracy study: its committed scenes are current, its presets those of the solver, its measures
 add_test(NAME trade.scenes_and_measures
-         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/trade -p "test_*.py"
+         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/trade -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(trade.scenes_and_measures PROPERTIES LABELS "report;fast" TIMEOUT 300)
 # the trade study end to end on a toy campaign (seconds of CPU): runs, ensembles.csv, presets, figures
 add_test(NAME trade.toy_campaign
-         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/trade/toy_campaign.py $<TARGET_FILE:dem2d>
+         COMMAND python3 -m tests.trade.toy_campaign $<TARGET_FILE:dem2d>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(trade.toy_campaign PROPERTIES LABELS "report" TIMEOUT 600)
 
@@ -51,7 +51,8 @@ set_tests_properties(workflow.test_failures PROPERTIES LABELS "workflow" TIMEOUT
 set_tests_properties(workflow.test_kill_resume PROPERTIES LABELS "workflow;slow" TIMEOUT 600)
 # the campaign totals (CPU time, particle-steps) that make paper prints, on a hand-made campaign
 add_test(NAME workflow.summarize_totals
-         COMMAND python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/workflow -p "test_summarize*.py")
+         COMMAND python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/workflow -t ${PROJECT_SOURCE_DIR} -p "test_summarize*.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(workflow.summarize_totals PROPERTIES LABELS "workflow;fast" TIMEOUT 60)
 
 # The hostile-input corpus (tests/bad_input/cases.tsv): exit code 2, file:line:key:reason, nothing written.
@@ -72,7 +73,8 @@ add_test(NAME golden.grain_scenes_current COMMAND python3 ${CMAKE_CURRENT_SOURCE
 set_tests_properties(golden.grain_scenes_current PROPERTIES LABELS "golden;fast" TIMEOUT 60)
 
 # The committed shear-test scenes are what validation/shear/make_scenes.py writes (edit the script).
-add_test(NAME scenes.shear_up_to_date COMMAND python3 ${PROJECT_SOURCE_DIR}/validation/shear/make_scenes.py --check)
+add_test(NAME scenes.shear_up_to_date COMMAND python3 -m validation.shear.make_scenes --check
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(scenes.shear_up_to_date PROPERTIES LABELS "fast" TIMEOUT 60)
 
 # The Python reader of run folders (python/dem2d; Debian's python3-numpy, hence /usr/bin/python3),
@@ -86,7 +88,7 @@ set_tests_properties(python.reader PROPERTIES LABELS "python;fast" TIMEOUT 300
 # docs/schemas: summary.json of real runs and results.json of dem2d-validate and of the committed
 # reports, validated with Debian's python3-jsonschema.
 add_test(NAME schemas.outputs
-         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/schemas -p "test_*.py"
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/schemas -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(schemas.outputs PROPERTIES LABELS "python;fast" TIMEOUT 300
                      ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>;DEM2D_VALIDATE=$<TARGET_FILE:dem2d-validate>")
@@ -102,31 +104,38 @@ set_tests_properties(python.vtk_frames PROPERTIES LABELS "python;fast" TIMEOUT 3
 # screen's order, the verdict counts (tests/report/test_report_layout.py). A missing chromium is a
 # failure (scripts/install_deps.sh installs it).
 add_test(NAME report.layout_chromium
-         COMMAND python3 -m unittest ${PROJECT_SOURCE_DIR}/tests/report/test_report_layout.py
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/report)
+         COMMAND python3 -m unittest tests.report.test_report_layout
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(report.layout_chromium PROPERTIES LABELS "report;fast" TIMEOUT 300
                      FAIL_REGULAR_EXPRESSION "skipped")
 
 # The paper's claims as honest metrics (validation/shear/paper_comparisons.py) on synthetic runs.
 add_test(NAME shear.paper_comparisons
-         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/shear -p "test_*.py"
+         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/shear -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(shear.paper_comparisons PROPERTIES LABELS "report;fast" TIMEOUT 120)
 
 # The reproduction study (validation/study/): scenes current, the scorecard rule, the toy campaign end to end.
 add_test(NAME study.machinery
          COMMAND ${CMAKE_COMMAND} -E env DEM2D=$<TARGET_FILE:dem2d>
-                 python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/study -p "test_*.py"
+                 python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/study -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(study.machinery PROPERTIES LABELS "report;study" TIMEOUT 600)
 
 # The solver's folders include only downwards: the layer table of docs/architecture.md, read by
 # tests/architecture/check_layers.py (and the check tested on a tree with an upward include).
 add_test(NAME architecture.layers
-         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/architecture -p "test_*.py"
+         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/architecture -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.layers PROPERTIES LABELS "fast" TIMEOUT 60)
 
 # make bench-parts runs end to end (its repeated runs reuse one folder: --overwrite); timings untested.
 add_test(NAME bench.parts_runs COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench/test_bench_parts.sh $<TARGET_FILE:dem2d>)
 set_tests_properties(bench.parts_runs PROPERTIES LABELS "cli;fast" TIMEOUT 300)
+
+# The Python steps and their tests are modules of one package tree rooted at the repository
+# (python3 -m validation.shear.make_scenes, unittest discover -t the root), beside the run-folder
+# reader python/dem2d: the one place CTest sets their path, for every test of this folder (the shell
+# tests' Python steps too). docs/architecture.md, "Outside the solver".
+get_property(DEM2D_TESTS DIRECTORY PROPERTY TESTS)
+set_property(TEST ${DEM2D_TESTS} APPEND PROPERTY ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}:${PROJECT_SOURCE_DIR}/python")

@@ -2,7 +2,7 @@
 
 costs.json maps "<campaign>/<case>" keys, or fnmatch patterns of them ("paper/*_prepare"), to the
 cost of one run: cpu_s (CPU seconds) and max_rss_mb (peak resident memory of dem2d), as measured by
-run_case.py into each case's provenance.json; `python3 workflow/measure_costs.py RUNS/<campaign>`
+run_case.py into each case's provenance.json; `python3 -m workflow.measure_costs RUNS/<campaign>`
 writes the measured entries. Lookup: the exact key, else the first matching pattern in file order,
 else "default".
 """

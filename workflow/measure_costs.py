@@ -2,7 +2,9 @@
 """Writes the measured cost of each completed case into workflow/costs.json (the SLURM time and
 memory of a case come from there, see workflow/costs.py).
 
-  measure_costs.py RUNS/CAMPAIGN [RUNS/CAMPAIGN ...]
+  python3 -m workflow.measure_costs RUNS/CAMPAIGN [RUNS/CAMPAIGN ...]
+
+  (from the repository root, or with it on PYTHONPATH: docs/architecture.md "Outside the solver")
 
 Per case: cpu_s, the CPU time of all its dem2d segments (a resumed run counts every part the
 workflow saw), and max_rss_mb, dem2d's peak resident memory, both from provenance.json. Run it after
@@ -15,8 +17,7 @@ import os
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import costs  # noqa: E402
+from workflow import costs
 
 
 def main(folders):

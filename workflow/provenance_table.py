@@ -5,7 +5,9 @@ binary and scene hashes, CPU and wall time, host; `missing` for a case without o
 campaign's report (reports/study, reports/paper), so every number there names the binary and scene
 it came from.
 
-  provenance_table.py --scenes validation/shear/scenes/paper --runs runs/paper --out reports/paper/provenance.csv
+  python3 -m workflow.provenance_table --scenes validation/shear/scenes/paper --runs runs/paper --out reports/paper/provenance.csv
+
+  (from the repository root, or with it on PYTHONPATH: docs/architecture.md "Outside the solver")
 
 Prints the campaign's CPU total. Standard library only.
 """
@@ -20,6 +22,8 @@ HEADER = ["case", "status", "exit_code", "attempt", "git_commit", "git_dirty", "
 
 
 def fmt(v):
+    """A number as the campaign tables (provenance.csv, the study's CSV files) write it: six significant
+    digits, inf as inf, None as an empty cell."""
     if v is None:
         return ""
     if isinstance(v, float) and math.isinf(v):

@@ -2,8 +2,11 @@
 """Runs one case of a campaign and writes its provenance.json, the workflow's marker that the case
 has an outcome.
 
-  run_case.py --root ROOT --scenes SCENES --runs RUNS --campaign C --case K --dem2d BIN
-              --attempt N --attempts M
+  python3 -m workflow.run_case --root ROOT --scenes SCENES --runs RUNS --campaign C --case K --dem2d BIN
+                               --attempt N --attempts M
+
+  (from the repository root, or with it on PYTHONPATH: docs/architecture.md "Outside the solver"; the
+  Snakefile runs it as `python3 workflow/run_case.py ...` with the root on PYTHONPATH, the same module)
 
 - `dem2d run` is started in ROOT with the scene path relative to ROOT, so the outputs (which name the
   scene) do not depend on where the checkout is.
@@ -25,8 +28,7 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import campaign as cp  # noqa: E402
+from workflow import campaign as cp
 
 REPO = Path(__file__).resolve().parent.parent
 

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Collects the outcome and provenance of every case of a campaign into campaign_summary.json.
 
-  summarize.py --scenes SCENES --runs RUNS --campaign C --out FILE
-  summarize.py --totals SUMMARY.json      print the campaign's total CPU time and particle-steps
+  python3 -m workflow.summarize --scenes SCENES --runs RUNS --campaign C --out FILE
+  python3 -m workflow.summarize --totals SUMMARY.json      print the campaign's total CPU time and particle-steps
+
+  (from the repository root, or with it on PYTHONPATH: docs/architecture.md "Outside the solver")
 
 One row per scene of the campaign (the scene folder is the case list), from the case's
 provenance.json (written by run_case.py) and, for its discs and steps, the run's summary.json; a
@@ -18,8 +20,7 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import campaign as cp  # noqa: E402
+from workflow import campaign as cp
 
 
 def read_json(path):

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """campaign_summary.json -> campaign_summary.md: one table row per case.
 
-  summary_table.py SUMMARY.json OUT.md
+  python3 -m workflow.summary_table SUMMARY.json OUT.md
+
+  (from the repository root, or with it on PYTHONPATH: docs/architecture.md "Outside the solver")
 """
 import json
 import os

@@ -6,7 +6,7 @@ import math
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))  # python/dem2d: a user script, run without PYTHONPATH
 from dem2d import load_run  # noqa: E402
 
 run = load_run(sys.argv[1])

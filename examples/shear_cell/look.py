@@ -5,7 +5,7 @@ unless the servo holds the lid near 6.66 N and the floor has sheared the sample.
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))  # python/dem2d: a user script, run without PYTHONPATH
 from dem2d import load_run  # noqa: E402
 
 run = load_run(sys.argv[1])

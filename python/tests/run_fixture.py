@@ -2,12 +2,10 @@
 
 import os
 import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent))
 
 _FOLDER = None
 

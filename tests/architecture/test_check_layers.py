@@ -6,10 +6,10 @@ import tempfile
 import unittest
 from pathlib import Path
 
+from tests.architecture import check_layers
+
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
-sys.path.insert(0, str(HERE))
-import check_layers  # noqa: E402
 
 
 class Layers(unittest.TestCase):

@@ -25,7 +25,7 @@ for f in state_final.csv timeseries.csv clusters_final.toml layers_final.csv; do
 done
 echo "determinism: $(sha256sum < runs/again/state_final.csv | cut -c1-16) twice"
 printf '{"title": "t", "generated_utc": "t", "profile": "quick", "solver": {"version": "t", "git": "t", "build": "t"}, "sections": [], "checks": [], "figures": []}\n' > report/results.json
-python3 "$src/validation/shear/shear_report.py" --runs runs/quick --profile quick --report report --dem2d "$dem2d" --root "$tmp"; code=$?
+python3 -m validation.shear.shear_report --runs runs/quick --profile quick --report report --dem2d "$dem2d" --root "$tmp"; code=$?
 [ "$code" -eq 0 ] || fail "shear_report exit $code (a check failed)"
 python3 - report/results.json <<'PY' || fail "checks missing"
 import json, sys

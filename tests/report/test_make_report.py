@@ -1,7 +1,7 @@
 """Tests of reports/make_report.py on a temporary copy of reports/example.
 
 Run from the repo root:
-    python3 -m unittest discover -s tests/report -p 'test_*.py'
+    python3 -m unittest discover -s tests/report -t . -p 'test_*.py'
 Needs python3 (standard library) and gnuplot (Debian: gnuplot-nox) on PATH.
 """
 
@@ -14,17 +14,15 @@ import unittest
 from pathlib import Path
 
 # tests/report/test_make_report.py -> the repo root is two folders up.
-REPO_ROOT = Path(__file__).resolve().parent.parent.parent
-ASSEMBLER = REPO_ROOT / "reports" / "make_report.py"
-EXAMPLE = REPO_ROOT / "reports" / "example"
+from reports import make_report  # for the unit tests of the formatting helpers
 
-sys.path.insert(0, str(REPO_ROOT / "reports"))
-import make_report  # noqa: E402  (for the unit tests of the formatting helpers)
+REPO_ROOT = Path(__file__).resolve().parent.parent.parent
+EXAMPLE = REPO_ROOT / "reports" / "example"
 
 
 def run_assembler(report_dir):
     """Run the assembler as a user would; return the CompletedProcess."""
-    return subprocess.run([sys.executable, str(ASSEMBLER), str(report_dir)],
+    return subprocess.run([sys.executable, "-m", "reports.make_report", str(report_dir)],
                           capture_output=True, text=True, timeout=300)
 
 

@@ -16,13 +16,11 @@ import tempfile
 import unittest
 from pathlib import Path
 
+from reports import make_report, report_html
+from tests.report import layout_probe
+
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
-sys.path.insert(0, str(ROOT / "reports"))
-sys.path.insert(0, str(HERE))
-import layout_probe  # noqa: E402
-import make_report  # noqa: E402
-import report_html  # noqa: E402
 
 
 def page_from_results(results, folder):
@@ -42,7 +40,7 @@ class ReportLayoutTest(unittest.TestCase):
         cls.paper = page_from_results(cls.paper_results, cls.tmp)
         example = cls.tmp / "example"
         shutil.copytree(ROOT / "reports" / "example", example, ignore=shutil.ignore_patterns("index.html", "report.md", "figures"))
-        subprocess.run([sys.executable, str(ROOT / "reports" / "make_report.py"), str(example)], check=True, capture_output=True)
+        subprocess.run([sys.executable, "-m", "reports.make_report", str(example)], check=True, capture_output=True)
         cls.example = example / "index.html"
 
     @classmethod

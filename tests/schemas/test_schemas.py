@@ -11,16 +11,15 @@ import copy
 import json
 import os
 import subprocess
-import sys
 import tempfile
 import unittest
 from pathlib import Path
 
 import jsonschema
 
+from reports import results_schema
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "reports"))
-import results_schema  # noqa: E402
 
 SCHEMAS = ROOT / "docs" / "schemas"
 

@@ -2,15 +2,12 @@
 which make_scenes.py writes; the reports never parse them out of a case's name."""
 
 import json
-import sys
 import tempfile
 import unittest
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "validation" / "shear"))
-import case_factors  # noqa: E402
-import make_scenes  # noqa: E402
+from validation.shear import case_factors, make_scenes
+
 
 
 class FactorsOfEveryScene(unittest.TestCase):

@@ -1,13 +1,10 @@
 """The paper's claims as honest metrics (validation/shear/paper_comparisons.py), on synthetic runs."""
 import math
-import sys
 import unittest
-from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "validation" / "shear"))
-import paper_comparisons as pc  # noqa: E402
-from report_checks import Checks  # noqa: E402
+from validation.shear import paper_comparisons as pc
+from validation.shear.report_checks import Checks
+
 
 CLAIMS = pc.load_claims()
 

@@ -5,15 +5,14 @@ import csv
 import json
 import math
 import subprocess
-import sys
 import tempfile
 import unittest
 from pathlib import Path
 
+from validation.shear import shear_report
+from validation.shear.case_factors import TAG as FACTORS_TAG
+
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "validation" / "shear"))
-import shear_report  # noqa: E402
-from case_factors import TAG as FACTORS_TAG  # noqa: E402
 
 WIDTH, THICKNESS = 0.004, 0.002  # m: not the shear scenes' 6 mm x 1 mm, so nothing hard-coded passes
 AREA = WIDTH * THICKNESS

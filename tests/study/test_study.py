@@ -10,21 +10,18 @@ import unittest
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "validation" / "study"))
-sys.path.insert(0, str(REPO / "validation" / "shear"))
-import make_study_scenes as mss  # noqa: E402
-import paper_comparisons as pc  # noqa: E402
-import study_cases  # noqa: E402
-import study_choice  # noqa: E402
-import study_report as sr  # noqa: E402
+from validation.shear import paper_comparisons as pc
+from validation.study import make_study_scenes as mss
+from validation.study import study_cases, study_choice
+from validation.study import study_report as sr
+
 
 CLAIMS = pc.load_claims()
 
 
 class Scenes(unittest.TestCase):
     def test_committed_scenes_are_what_the_generator_writes(self):
-        run = subprocess.run([sys.executable, str(REPO / "validation/study/make_study_scenes.py"), "--check"], capture_output=True, text=True)
+        run = subprocess.run([sys.executable, "-m", "validation.study.make_study_scenes", "--check"], capture_output=True, text=True)
         self.assertEqual(run.returncode, 0, run.stderr)
 
     def test_every_scene_states_its_factors_and_configurations(self):
@@ -136,7 +133,7 @@ class ToyCampaign(unittest.TestCase):
                     for name, rc, err in pool.map(run, sorted(n for n, m in metas.items() if stage(m) == k)):
                         self.assertEqual(rc, 0, f"{name}: {err}")
             report = tree / "report"
-            out = subprocess.run([sys.executable, str(REPO / "validation/study/study_report.py"), "--runs", str(tree / "runs" / design["campaign"]),
+            out = subprocess.run([sys.executable, "-m", "validation.study.study_report", "--runs", str(tree / "runs" / design["campaign"]),
                                   "--report", str(report), "--scenes", str(scenes)], capture_output=True, text=True)
             self.assertEqual(out.returncode, 0, out.stderr)
             with open(report / "scorecard.csv") as f:

@@ -13,14 +13,13 @@ from collections import defaultdict
 from pathlib import Path
 from types import SimpleNamespace
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "validation" / "trade"))
-import make_trade_scenes as mts  # noqa: E402
-import trade_cases as tc  # noqa: E402
-import trade_ensembles as te  # noqa: E402
-import trade_metrics as tm  # noqa: E402
-import trade_presets as tp  # noqa: E402
-import trade_stats as ts  # noqa: E402
+from validation.trade import make_trade_scenes as mts
+from validation.trade import trade_cases as tc
+from validation.trade import trade_ensembles as te
+from validation.trade import trade_metrics as tm
+from validation.trade import trade_presets as tp
+from validation.trade import trade_stats as ts
+
 
 
 class Scenes(unittest.TestCase):
@@ -33,7 +32,7 @@ class Scenes(unittest.TestCase):
                 cls.factors[scene.stem] = (f, scene.read_text())
 
     def test_committed_scenes_are_what_the_generator_writes(self):
-        run = subprocess.run([sys.executable, str(REPO / "validation/trade/make_trade_scenes.py"), "--check"], capture_output=True, text=True)
+        run = subprocess.run([sys.executable, "-m", "validation.trade.make_trade_scenes", "--check"], capture_output=True, text=True)
         self.assertEqual(run.returncode, 0, run.stderr)
 
     def test_every_setting_runs_on_every_seed(self):

@@ -5,7 +5,10 @@ workflow's run_case.py (so each has its provenance.json), trade_report.py takes 
 ensembles.csv and the figure data, derives the presets, and gnuplot draws the figures as
 reports/make_report.py does.
 
-    python3 tests/trade/toy_campaign.py DEM2D [--keep DIR]
+    python3 -m tests.trade.toy_campaign DEM2D [--keep DIR]
+
+    (from the repository root, with python/ on PYTHONPATH for the run-folder reader dem2d: the Makefile
+    and CTest set it, docs/architecture.md "Outside the solver")
 
 Exit 0 when every assertion holds. Standard library only (and gnuplot).
 """
@@ -18,12 +21,12 @@ import sys
 import tempfile
 from pathlib import Path
 
+from validation.shear import report_checks
+from validation.trade import make_trade_scenes as mts
+from validation.trade import trade_ensembles as te
+from validation.trade import trade_stats as ts
+
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "validation" / "trade"))
-import make_trade_scenes as mts  # noqa: E402
-import trade_ensembles as te  # noqa: E402
-import trade_stats as ts  # noqa: E402
-import report_checks  # noqa: E402  (validation/shear, on the path through make_trade_scenes)
 
 SCENES = "validation/shear/scenes"  # relative to the toy root, as in the repository (the scenes' discs_file paths)
 
@@ -45,7 +48,7 @@ def run_cases(root, dem2d):
     order = [n for n in names if n.endswith("_loose")] + [n for n in names if n.endswith("_dense")]
     order += [n for n in names if n not in order]
     for name in order:
-        run = subprocess.run([sys.executable, str(REPO / "workflow" / "run_case.py"), "--root", str(root), "--scenes", SCENES,
+        run = subprocess.run([sys.executable, "-m", "workflow.run_case", "--root", str(root), "--scenes", SCENES,
                               "--runs", str(root / "runs"), "--campaign", mts.TOY.campaign, "--case", name, "--dem2d", dem2d,
                               "--attempt", "1", "--attempts", "1"], cwd=root, capture_output=True, text=True)
         expect(run.returncode == 0, f"run_case {name}: exit {run.returncode}: {run.stderr}")
@@ -77,7 +80,7 @@ def main():
         report = root / "report"
         report.mkdir(exist_ok=True)
         report_checks.new_results(report / "results.json", "trade toy report", "toy")  # the report trade_report adds to
-        run = subprocess.run([sys.executable, str(REPO / "validation/trade/trade_report.py"), "--runs", str(root / "runs" / mts.TOY.campaign),
+        run = subprocess.run([sys.executable, "-m", "validation.trade.trade_report", "--runs", str(root / "runs" / mts.TOY.campaign),
                               "--report", str(report), "--scenes", str(scenes)], capture_output=True, text=True)
         print(run.stdout, end="")
         # 3: written with failed checks (the toy's steps are not the solver's presets)

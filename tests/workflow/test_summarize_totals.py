@@ -8,8 +8,7 @@ import tempfile
 import unittest
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
-SUMMARIZE = ROOT / "workflow" / "summarize.py"
+SUMMARIZE = ["-m", "workflow.summarize"]
 
 
 def write(path, data):
@@ -31,16 +30,16 @@ class Totals(unittest.TestCase):
             write(t / "runs/camp/b/summary.json", {"discs": 50, "steps_done": 3000})
             write(t / "runs/camp/c/provenance.json", dict(prov, status="failed", cpu_s=None, cpu_s_all_segments=1.5))
             out = t / "runs/camp/campaign_summary.json"
-            subprocess.run([sys.executable, SUMMARIZE, "--scenes", t / "scenes", "--runs", t / "runs", "--campaign", "camp",
+            subprocess.run([sys.executable, *SUMMARIZE, "--scenes", t / "scenes", "--runs", t / "runs", "--campaign", "camp",
                             "--out", out], check=True, capture_output=True)
             s = json.loads(out.read_text())
             self.assertEqual(s["totals"], {"cases": 3, "cpu_s": 24.0, "particle_steps": 100 * 1000 + 50 * 3000,
                                            "cases_without_steps": ["c"]})
             self.assertEqual([c.get("particle_steps") for c in s["cases"]], [100000, 150000, None, None])
-            text = subprocess.run([sys.executable, SUMMARIZE, "--totals", out], check=True, capture_output=True, text=True).stdout
+            text = subprocess.run([sys.executable, *SUMMARIZE, "--totals", out], check=True, capture_output=True, text=True).stdout
             self.assertIn("campaign camp: total CPU 24.0 s (0.4 CPU-minutes) over 3 cases; 2.500e+05 particle-steps", text)
             self.assertIn("without a summary.json: c", text)
-            missing = subprocess.run([sys.executable, SUMMARIZE, "--totals", t / "none.json"], capture_output=True, text=True)
+            missing = subprocess.run([sys.executable, *SUMMARIZE, "--totals", t / "none.json"], capture_output=True, text=True)
             self.assertEqual(missing.returncode, 1)
 
 

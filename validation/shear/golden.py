@@ -3,7 +3,7 @@ compared with every new report. A REGRESSION check, not a validation: the golden
 code's own earlier output (the commit that blessed them is in the file), so a change means the
 solver's results changed -- intended (then `make bless` after reviewing the report) or not.
 
-    python3 validation/shear/golden.py --bless --runs runs/quick --profile quick
+    python3 -m validation.shear.golden --bless --runs runs/quick --profile quick
 
 Tolerance: 1e-9 relative (absolute 1e-15 near zero). Runs of one scene with one binary are
 bit-identical; another compiler or CPU may change the last bits, and a granular shear run is
@@ -17,8 +17,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from shear_metrics import load_runs, shear_cases  # noqa: E402
+from validation.shear.shear_metrics import load_runs, shear_cases
 
 REPO = Path(__file__).resolve().parents[2]
 GOLDEN = REPO / "reference_data" / "golden"

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Writes the scene files of the paper's interface shear test (Jensen et al. 2001, section IV).
 
-    python3 validation/shear/make_scenes.py            rewrite validation/shear/scenes/<profile>/
-    python3 validation/shear/make_scenes.py --check    exit 1 if a committed scene differs
+    python3 -m validation.shear.make_scenes            rewrite validation/shear/scenes/<profile>/
+    python3 -m validation.shear.make_scenes --check    exit 1 if a committed scene differs
+
+    (from the repository root, or with it on PYTHONPATH: docs/architecture.md "Outside the solver")
 
 One folder per campaign profile: `paper` (the paper's 500 grains in a 15 mm wide domain, 6.3 mm of
 shear), `quick` (the same test scaled down for `make report`) and `w0-sweep` (the quick C5A dense

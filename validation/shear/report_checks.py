@@ -10,13 +10,12 @@ import json
 import math
 import os
 import subprocess
-import sys
 import time
 from pathlib import Path
 
+from reports import results_schema  # docs/schemas/results.schema.json: the one schema, shared with the C++ harness
+
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "reports"))
-import results_schema  # noqa: E402  (docs/schemas/results.schema.json: the one schema, shared with the C++ harness)
 
 
 def new_results(results_path, title, profile):

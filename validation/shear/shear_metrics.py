@@ -8,14 +8,12 @@ shear displacement.
 """
 
 import math
-import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-import dem2d  # noqa: E402  (the run-folder reader, python/dem2d; standard library here)
-import case_factors  # noqa: E402  (validation/shear: a case's factors from its scene)
-from dem2d.tables import read_meta  # noqa: E402,F401  (re-exported: the disc-state '# key = value' lines)
-from dem2d.tables import read_rows as read_csv  # noqa: E402  (re-exported: rows of a dem2d CSV as dicts)
+import dem2d  # the run-folder reader, python/dem2d (python/ on the path: docs/architecture.md); standard library here
+from dem2d.tables import read_meta  # noqa: F401  (re-exported: the disc-state '# key = value' lines)
+from dem2d.tables import read_rows as read_csv  # re-exported: rows of a dem2d CSV as dicts
+from validation.shear import case_factors  # a case's factors from its scene
 
 
 class Run:

@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
 """The interface shear test's checks and figures, added to a report's results.json.
 
-    python3 validation/shear/shear_report.py --runs runs/quick --profile quick --report reports/latest \
+    python3 -m validation.shear.shear_report --runs runs/quick --profile quick --report reports/latest \
         [--dem2d build/bin/dem2d]
+
+    (from the repository root, with python/ on PYTHONPATH for the run-folder reader dem2d: the Makefile
+    and CTest set it, docs/architecture.md "Outside the solver")
 
 Reads the campaign's run folders (validation/shear/make_scenes.py wrote the scenes, the workflow ran
 them), computes the checks of the shear-test issue and the paper comparisons, writes the figure data
@@ -25,13 +28,9 @@ import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import make_scenes  # noqa: E402
-import golden  # noqa: E402
-import paper_comparisons  # noqa: E402
-import report_checks  # noqa: E402
-from report_checks import Checks  # noqa: E402
-from shear_metrics import cross_section, load_runs, read_csv, read_meta, sample_geometry, shear_cases, stress_kPa, stress_ratio  # noqa: E402
+from validation.shear import golden, make_scenes, paper_comparisons, report_checks
+from validation.shear.report_checks import Checks
+from validation.shear.shear_metrics import cross_section, load_runs, read_csv, read_meta, sample_geometry, shear_cases, stress_kPa, stress_ratio
 
 REPO = Path(__file__).resolve().parents[2]
 ISSUE = "issue 'interface shear test'"

@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Writes the scenes of the reproduction study (issue 17 item 4), the campaign `study`.
 
-    python3 validation/study/make_study_scenes.py            rewrite validation/shear/scenes/study/
-    python3 validation/study/make_study_scenes.py --check    exit 1 if a committed scene differs
-    python3 validation/study/make_study_scenes.py --cost     the estimated CPU time per configuration
-    python3 validation/study/make_study_scenes.py --design toy --out DIR   the toy campaign (tests)
+    python3 -m validation.study.make_study_scenes            rewrite validation/shear/scenes/study/
+    python3 -m validation.study.make_study_scenes --check    exit 1 if a committed scene differs
+    python3 -m validation.study.make_study_scenes --cost     the estimated CPU time per configuration
+    python3 -m validation.study.make_study_scenes --design toy --out DIR   the toy campaign (tests)
+
+    (from the repository root, or with it on PYTHONPATH: docs/architecture.md "Outside the solver")
 
 The study varies the paper's open choices one factor at a time around a base (the paper profile's
 reading: size scale 2, the paper's 500 grains per 15 mm, W0 = 1e7 J/m^3, 33.3 N per 15 mm = 2220 N/m,
@@ -42,10 +44,11 @@ import subprocess
 import sys
 from pathlib import Path
 
+from validation.shear import make_scenes as ms
+from validation.study import study_cases
+
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
-sys.path.insert(0, str(REPO / "validation" / "shear"))
-import make_scenes as ms  # noqa: E402
 
 STATES, BCS = ("loose", "dense"), ("cs", "cv")
 PAPER_LOAD = ms.PAPER["normal_force_N"] / ms.PAPER["width_m"]
@@ -286,8 +289,6 @@ def estimate(design_name, dem2d, costs_path):
 
 def read_meta_text(text):
     """The `# study.` lines of a scene text as a dict (study_cases.read_meta reads a file)."""
-    sys.path.insert(0, str(HERE))
-    import study_cases
     return study_cases.parse_meta(text)
 
 

@@ -4,15 +4,12 @@ scripts in validation/study/figures/, rendered with the report preamble of repor
 Standard library + gnuplot."""
 
 import statistics
-import sys
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
-REPO = HERE.parents[1]
-sys.path.insert(0, str(REPO / "validation" / "shear"))
-sys.path.insert(0, str(REPO / "reports"))
-import paper_comparisons as pc  # noqa: E402
+from reports import make_report  # gnuplot with the report preamble
+from validation.shear import paper_comparisons as pc
 
+HERE = Path(__file__).resolve().parent
 FIGURES = HERE / "figures"
 
 
@@ -81,7 +78,6 @@ def montage_figure(groups, config, folder, bc, damage):
 
 
 def render(figs, report):
-    import make_report  # reports/make_report.py: gnuplot with the report preamble
     out = report / "figures"
     out.mkdir(exist_ok=True)
     done = []

@@ -8,17 +8,11 @@ import re
 import time
 from pathlib import Path
 
+from workflow.provenance_table import fmt  # a number as the study's CSV files write it
+
 HERE = Path(__file__).resolve().parent
 ARGUMENT = HERE / "argument.md"   # the written argument (mechanisms), shown after the choice
 COLOURS = {"reproduced": "#c8ecc9", "differs": "#fde2b0", "not tested": "#e4e4e4"}
-
-
-def fmt(v):
-    if v is None:
-        return ""
-    if isinstance(v, float) and math.isinf(v):
-        return "inf" if v > 0 else "-inf"
-    return f"{v + 0.0:.6g}"
 
 
 def short(v):

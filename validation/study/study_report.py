@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
 """The reproduction study's scorecard and report (issue 17 item 5).
 
-    python3 validation/study/study_report.py --runs runs/study --report reports/study \
+    python3 -m validation.study.study_report --runs runs/study --report reports/study \
         [--scenes validation/shear/scenes/study] [--configuration base]
+
+    (from the repository root, with python/ on PYTHONPATH for the run-folder reader dem2d: the Makefile
+    and CTest set it, docs/architecture.md "Outside the solver")
 
 Reads the study campaign's shear runs, groups them by configuration and sample seed (the scenes'
 `# study.` lines: validation/study/study_cases.py), measures every claim of
@@ -36,20 +39,15 @@ import statistics
 import sys
 from pathlib import Path
 
+from validation.shear import make_scenes
+from validation.shear import paper_comparisons as pc
+from validation.shear.shear_metrics import Run, read_meta
+from validation.study import study_cases, study_choice, study_figures, study_html
+from workflow import provenance_table  # a campaign's provenance.csv
+from workflow.provenance_table import fmt  # re-exported: tests format numbers as the CSV does
+
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
-sys.path.insert(0, str(REPO / "validation" / "shear"))
-sys.path.insert(0, str(HERE))
-sys.path.insert(0, str(REPO / "workflow"))
-import make_scenes  # noqa: E402
-import paper_comparisons as pc  # noqa: E402
-import provenance_table  # noqa: E402  (workflow/: a campaign's provenance.csv)
-import study_cases  # noqa: E402
-import study_choice  # noqa: E402
-import study_figures  # noqa: E402
-import study_html  # noqa: E402
-from study_html import fmt  # noqa: E402,F401  (re-exported: tests format numbers as the CSV does)
-from shear_metrics import Run, read_meta  # noqa: E402
 
 HEADER = ["claim", "configuration", "seeds", "mean", "low", "high", "band_low", "band_high", "verdict"]
 

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Writes the scenes of the speed/accuracy trade study (campaign `trade-study`).
 
-    python3 validation/trade/make_trade_scenes.py            rewrite validation/shear/scenes/trade-study/
-    python3 validation/trade/make_trade_scenes.py --check    exit 1 if a committed scene differs
-    python3 validation/trade/make_trade_scenes.py --cost     the campaign's estimated CPU time
+    python3 -m validation.trade.make_trade_scenes            rewrite validation/shear/scenes/trade-study/
+    python3 -m validation.trade.make_trade_scenes --check    exit 1 if a committed scene differs
+    python3 -m validation.trade.make_trade_scenes --cost     the campaign's estimated CPU time
+
+    (from the repository root, or with it on PYTHONPATH: docs/architecture.md "Outside the solver")
 
 Paired seed ensembles of one-knob-at-a-time variants of the quick profile's C5A dense shear cases
 (validation/shear/make_scenes.py, profile `quick`). Every knob setting runs on the same 10 seeds
@@ -51,12 +53,10 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from validation.shear import make_scenes as ms
+from workflow import costs as wcosts
+
 HERE = Path(__file__).resolve().parent
-REPO = HERE.parents[1]
-sys.path.insert(0, str(HERE.parent / "shear"))
-sys.path.insert(0, str(REPO / "workflow"))
-import costs as wcosts  # noqa: E402
-import make_scenes as ms  # noqa: E402
 
 FACTORS_TAG = "# trade-study factors: "
 GRAIN = "C5A"

@@ -7,14 +7,11 @@ Standard library only.
 """
 
 import json
-import sys
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent / "shear"))
-import make_trade_scenes as mts  # noqa: E402
-import trade_metrics as tm  # noqa: E402
-from shear_metrics import Run  # noqa: E402
+from validation.shear.shear_metrics import Run
+from validation.trade import make_trade_scenes as mts
+from validation.trade import trade_metrics as tm
 
 
 def read_factors(scene):

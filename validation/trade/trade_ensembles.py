@@ -12,15 +12,12 @@ Standard library only.
 
 import math
 import statistics
-import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent / "shear"))
-import make_trade_scenes as mts  # noqa: E402
-import trade_metrics as tm  # noqa: E402
-import trade_stats as ts  # noqa: E402
+from validation.trade import make_trade_scenes as mts
+from validation.trade import trade_metrics as tm
+from validation.trade import trade_stats as ts
 
 HEADER = "knob,setting,seeds,measure,mean,ci_low,ci_high,shift,shift_ci_low,shift_ci_high,verdict"
 

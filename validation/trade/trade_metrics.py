@@ -19,13 +19,10 @@ Standard library only.
 """
 
 import math
-import sys
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent / "shear"))
-import make_trade_scenes as mts  # noqa: E402
-from shear_metrics import read_csv, read_meta  # noqa: E402
+from validation.shear.shear_metrics import read_csv, read_meta
+from validation.trade import make_trade_scenes as mts
 
 MACROSCOPIC = ["peak", "steady", "profile", "dilation", "normal", "B"]
 DETERMINISTIC = ["energy_residual", "divergence"]

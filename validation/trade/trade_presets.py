@@ -23,17 +23,15 @@ correction). The search ends at the first step that is not free. Standard librar
 
 import math
 import re
-import sys
 from pathlib import Path
+
+from validation.shear import make_scenes as ms
+from validation.trade import make_trade_scenes as mts
+from validation.trade import trade_stats as ts
+from workflow import costs as wcosts
 
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
-sys.path.insert(0, str(HERE.parent / "shear"))
-sys.path.insert(0, str(REPO / "workflow"))
-import costs as wcosts  # noqa: E402
-import make_scenes as ms  # noqa: E402
-import make_trade_scenes as mts  # noqa: E402
-import trade_stats as ts  # noqa: E402
 
 PRESET_KNOBS = ["cs.dt", "cv.dt"]
 ALPHA = 1 - ts.LEVEL  # the test level of a bias claim, before the Bonferroni division

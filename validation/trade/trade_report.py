@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
 """The speed/accuracy trade study's section, checks and figures, added to a report's results.json.
 
-    python3 validation/trade/trade_report.py --runs runs/trade-study --report reports/latest
+    python3 -m validation.trade.trade_report --runs runs/trade-study --report reports/latest
             [--scenes validation/shear/scenes/trade-study]
+
+    (from the repository root, with python/ on PYTHONPATH for the run-folder reader dem2d: the Makefile
+    and CTest set it, docs/architecture.md "Outside the solver")
 
 Reads the campaign's scenes (their factors: make_trade_scenes.py) and runs, takes the seed ensembles
 of every knob setting (trade_ensembles.py, statistics in trade_stats.py), derives the step presets
@@ -21,15 +24,13 @@ import shutil
 import sys
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent / "shear"))
-import make_trade_scenes as mts  # noqa: E402
-import trade_metrics as tm  # noqa: E402
-import trade_presets as tp  # noqa: E402
-import trade_stats as ts  # noqa: E402
-from report_checks import Checks  # noqa: E402
-from trade_cases import campaign_cpu, load_cases  # noqa: E402
-from trade_ensembles import ensembles, incomplete, write_csv  # noqa: E402
+from validation.shear.report_checks import Checks
+from validation.trade import make_trade_scenes as mts
+from validation.trade import trade_metrics as tm
+from validation.trade import trade_presets as tp
+from validation.trade import trade_stats as ts
+from validation.trade.trade_cases import campaign_cpu, load_cases
+from validation.trade.trade_ensembles import ensembles, incomplete, write_csv
 
 SECTION = "trade"
 ORDER_SERIES = [("cs.dt", "energy_residual"), ("cv.dt", "energy_residual"), ("short120.dt", "divergence"),

@@ -1,0 +1,1 @@
+"""The reproduction study: its scenes, cases, scorecard, choice of a paper profile and report."""

@@ -1,0 +1,1 @@
+"""The campaign workflow's Python steps (workflow/Snakefile runs them): cases, costs, provenance, summaries."""
