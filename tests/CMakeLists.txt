@@ -125,9 +125,16 @@ set_tests_properties(study.machinery PROPERTIES LABELS "report;study" TIMEOUT 60
 # The solver's folders include only downwards: the layer table of docs/architecture.md, read by
 # tests/architecture/check_layers.py (and the check tested on a tree with an upward include).
 add_test(NAME architecture.layers
-         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/architecture -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
+         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/architecture -t ${PROJECT_SOURCE_DIR} -p "test_check_layers.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.layers PROPERTIES LABELS "fast" TIMEOUT 60)
+# The Python side is one package tree: no sys.path edit in validation/, reports/, workflow/, tests/, no
+# import circle between its modules, no import up a layer (tests/architecture/check_python_imports.py,
+# and the check tested on a tree with a planted sys.path edit, circle and upward import).
+add_test(NAME architecture.python_imports
+         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/architecture -t ${PROJECT_SOURCE_DIR} -p "test_check_python_imports.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture.python_imports PROPERTIES LABELS "fast" TIMEOUT 60)
 
 # make bench-parts runs end to end (its repeated runs reuse one folder: --overwrite); timings untested.
 add_test(NAME bench.parts_runs COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench/test_bench_parts.sh $<TARGET_FILE:dem2d>)

@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
 """The solver's folders include only downwards (docs/architecture.md, its `layers` block).
 
-    python3 tests/architecture/check_layers.py [REPO]
+    python3 -m tests.architecture.check_layers [REPO]
 
 Exit 0 when every `#include "<folder>/..."` of solver/**/*.{hpp,cpp} names its own folder or one
 placed below it, and every folder of solver/ is placed; else 1, listing each offending include as
 file:line. Standard library only."""
 import re
 import sys
-from pathlib import Path
+
+from tests.architecture import check_command
 
 
 def layers(doc):
@@ -39,14 +40,5 @@ def violations(repo):
     return out
 
 
-def main():
-    repo = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(__file__).resolve().parents[2]
-    bad = violations(repo)
-    for b in bad:
-        print(b)
-    print(f"check_layers: {len(bad)} include(s) against docs/architecture.md" if bad else "check_layers: every include runs down")
-    return 1 if bad else 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(check_command.run(violations, "check_layers", "every include runs down", "include(s) against docs/architecture.md"))

@@ -30,7 +30,7 @@ class Layers(unittest.TestCase):
             self.assertEqual(len(bad), 2, bad)
             self.assertTrue(any("solver/io/a.cpp:2" in b and "a layer above" in b for b in bad), bad)
             self.assertTrue(any("extras" in b for b in bad), bad)
-            run = subprocess.run([sys.executable, str(HERE / "check_layers.py"), str(root)], capture_output=True, text=True)
+            run = subprocess.run([sys.executable, "-m", "tests.architecture.check_layers", str(root)], capture_output=True, text=True)
             self.assertEqual(run.returncode, 1)
 
 
