@@ -6,10 +6,10 @@ import tempfile
 import unittest
 from pathlib import Path
 
+from tests.architecture import check_layers
+
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
-sys.path.insert(0, str(HERE))
-import check_layers  # noqa: E402
 
 
 class Layers(unittest.TestCase):
@@ -30,7 +30,7 @@ class Layers(unittest.TestCase):
             self.assertEqual(len(bad), 2, bad)
             self.assertTrue(any("solver/io/a.cpp:2" in b and "a layer above" in b for b in bad), bad)
             self.assertTrue(any("extras" in b for b in bad), bad)
-            run = subprocess.run([sys.executable, str(HERE / "check_layers.py"), str(root)], capture_output=True, text=True)
+            run = subprocess.run([sys.executable, "-m", "tests.architecture.check_layers", str(root)], capture_output=True, text=True)
             self.assertEqual(run.returncode, 1)
 
 
