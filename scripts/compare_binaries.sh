@@ -9,6 +9,9 @@
 #
 # OLD_SOURCE_DIR / NEW_SOURCE_DIR: the source trees the binaries were built from (their DEM2D_SOURCE_DIR).
 # Exit 0 when no file differs, 1 when one does (each is listed), 2 on a usage error.
+# COLUMNS_ADDED=1 (for a build that adds output columns): a differing CSV passes when every old column
+# is in the new file with the same text in every row (scripts/same_old_columns.py), and checkpoint.bin
+# may differ in its record of timeseries.csv's length and CRC; such files are counted apart.
 set -u
 [ $# -ge 4 ] || { sed -n 2,12p "$0"; exit 2; }
 OLD=$(realpath "$1"); OLD_SRC=$(realpath "$2"); NEW=$(realpath "$3"); NEW_SRC=$(realpath "$4")
@@ -29,7 +32,7 @@ for b in old new; do
 done
 cd "$R" || exit 2
 timing='"(cpu|wall|elapsed|started|finished|time_per|particle_steps_per)[a-z_]*"'
-n=0; bad=0
+n=0; bad=0; added=0
 for f in $( (cd old && find out -type f; cd ../new && find out -type f) | sort -u | grep -v -E '/(run\.json|dem2d\.log|provenance\.json)$'); do
   n=$((n + 1))
   if [ ! -f "old/$f" ] || [ ! -f "new/$f" ]; then echo "only one has: $f"; bad=$((bad + 1)); continue; fi
@@ -37,7 +40,15 @@ for f in $( (cd old && find out -type f; cd ../new && find out -type f) | sort -
     */checkpoint.bin) python3 "$REPO/scripts/checkpoint_equal.py" "old/$f" "new/$f" "$OLD_SRC/" "$NEW_SRC/" ;;
     */summary.json) diff <(grep -v -E "$timing" "old/$f") <(grep -v -E "$timing" "new/$f") > /dev/null ;;
     *) cmp -s "old/$f" "new/$f" ;;
-  esac || { echo "differs: $f"; bad=$((bad + 1)); }
+  esac && continue
+  if [ "${COLUMNS_ADDED:-0}" = 1 ]; then
+    case $f in
+      */checkpoint.bin) python3 "$REPO/scripts/checkpoint_equal.py" "old/$f" "new/$f" "$OLD_SRC/" "$NEW_SRC/" --series-may-differ ;;
+      *.csv) python3 "$REPO/scripts/same_old_columns.py" old new "$f" > /dev/null ;;
+      *) false ;;
+    esac && { echo "columns added: $f"; added=$((added + 1)); continue; }
+  fi
+  echo "differs: $f"; bad=$((bad + 1))
 done
-echo "compare_binaries: $n output files compared, $bad differ (scratch: $R)"
+echo "compare_binaries: $n output files compared, $bad differ${COLUMNS_ADDED:+, $added differ only by added columns} (scratch: $R)"
 [ $bad -eq 0 ]

@@ -18,6 +18,7 @@ set(DEM2D_VALIDATION_CASES
     analytic.momentum_balance analytic.rigid_rotation_dashpots analytic.glued_gravity_audit
     clusters.table1 clusters.mass_conservation clusters.free_cluster clusters.drag_break clusters.overstress
     clusters.angularity
+    micromechanics.static_platen
     stability.map)
 foreach(case ${DEM2D_VALIDATION_CASES})
   add_test(NAME validation.${case}

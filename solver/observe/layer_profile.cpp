@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "observe/micromechanics.hpp"
 #include "sim/simulation.hpp"
 
 namespace dem2d {
@@ -67,15 +68,30 @@ std::vector<LayerRow> layer_profile(const Simulation& sim, const LayerReference&
   return rows;
 }
 
-std::string layer_profile_csv(const std::vector<LayerRow>& rows, double time) {
+std::string layer_profile_csv(const std::vector<LayerRow>& rows, const std::vector<MicroRow>& micro, double time) {
   char b[256];
   std::snprintf(b, sizeof b, "# dem2d layer profile at time_s = %.17g: layers of equal depth by the discs' starting height\n", time);
   std::string out = b;
-  out += "layer,y_low_m,y_high_m,discs,mean_dx_m,mean_dy_m,mean_rotation_rad\n";
+  if (!micro.empty())
+    out += "# the displacement columns follow the discs that started in a layer; the micromechanical ones (from band_y_low_m on) "
+           "measure the band [band_y_low_m, band_y_high_m] of the sample now: docs/micromechanics.md\n";
+  out += "layer,y_low_m,y_high_m,discs,mean_dx_m,mean_dy_m,mean_rotation_rad";
+  for (const MicroColumn& c : micro_columns())
+    if (!micro.empty() && c.layer_file) out += std::string(",") + c.name;
+  out += "\n";
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const LayerRow& r = rows[k];
-    std::snprintf(b, sizeof b, "%zu,%.12g,%.12g,%zu,%.12g,%.12g,%.12g\n", k, r.y_low, r.y_high, r.discs, r.mean_dx, r.mean_dy, r.mean_rotation);
+    std::snprintf(b, sizeof b, "%zu,%.12g,%.12g,%zu,%.12g,%.12g,%.12g", k, r.y_low, r.y_high, r.discs, r.mean_dx, r.mean_dy, r.mean_rotation);
     out += b;
+    if (!micro.empty())
+      for (const MicroColumn& c : micro_columns()) {
+        if (!c.layer_file) continue;
+        const double v = c.value(k < micro.size() ? micro[k] : MicroRow{});
+        if (c.count) std::snprintf(b, sizeof b, ",%lld", static_cast<long long>(v));
+        else std::snprintf(b, sizeof b, ",%.12g", v);
+        out += b;
+      }
+    out += "\n";
   }
   return out;
 }

@@ -32,6 +32,9 @@ LayerReference layer_reference(const Simulation& sim);
 int layer_of(double y, const LayerReference& ref, int layers);
 // The profile of the current state (call observe() first).
 std::vector<LayerRow> layer_profile(const Simulation& sim, const LayerReference& ref, int layers);
-std::string layer_profile_csv(const std::vector<LayerRow>& rows, double time);
+// The layers file: the profile and, per band, the micromechanical columns (observe/micromechanics.hpp;
+// `micro` holds one row per layer, or none for the profile alone).
+struct MicroRow;
+std::string layer_profile_csv(const std::vector<LayerRow>& rows, const std::vector<MicroRow>& micro, double time);
 
 }  // namespace dem2d

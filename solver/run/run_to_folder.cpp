@@ -55,7 +55,7 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
   const LayerReference layer_ref = layer_reference(sim);  // the start of the run, also when resuming
   const InitialSizes initial = initial_sizes(sim);
   RestMeasure rest_now;
-  const Columns columns = timeseries_columns(sim, initial, s.rest.enabled ? &rest_now : nullptr);
+  const Columns columns = timeseries_columns(sim, initial, s.rest.enabled ? &rest_now : nullptr, s.layers);
   auto observe_row = [&]() {
     sim.observe();
     if (s.rest.enabled) rest_now = measure_rest(sim);

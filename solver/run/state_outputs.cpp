@@ -6,6 +6,7 @@
 #include "io/disc_state_csv.hpp"
 #include "snapshot/disc_rows.hpp"
 #include "io/json.hpp"
+#include "observe/micromechanics.hpp"
 #include "sim/contact_state.hpp"
 #include "run/timeseries.hpp"
 
@@ -34,7 +35,10 @@ void write_state(RunFolder& folder, WriteMode mode, const Scene& s, const LayerR
   };
   put("state_" + suffix + ".csv", disc_state_csv(disc_rows(at), at.ledger.sliding_work, state_meta(at, s)));
   if (!at.clusters.clusters.empty()) put("clusters_" + suffix + ".toml", clusters_toml(at));
-  if (s.layers > 0) put("layers_" + suffix + ".csv", layer_profile_csv(layer_profile(at, layer_ref, s.layers), at.time()));
+  if (s.layers > 0) {
+    const std::vector<MicroRow> micro = micromechanics(granular_sample(at), s.layers).bands;
+    put("layers_" + suffix + ".csv", layer_profile_csv(layer_profile(at, layer_ref, s.layers), micro, at.time()));
+  }
   // the contacts, bonds and contact history of the state ([discs_file] contacts_path reads it back)
   if (s.contacts_output) put("contacts_" + suffix + ".csv", contacts_csv(at));
 }

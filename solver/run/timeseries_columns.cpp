@@ -2,6 +2,7 @@
 
 #include "clusters/breakage_factor.hpp"
 #include "observe/breakage.hpp"
+#include "observe/micromechanics.hpp"
 
 namespace dem2d {
 
@@ -77,6 +78,29 @@ ColumnGroup rest_columns(const RestMeasure& rest) {
           }};
 }
 
+// observe/micromechanics.hpp: the Love-Weber stress, the contact network and fabric, the solid
+// fraction; per layer band (layer<k>_<name>) the subset marked for the series. Measured once per row.
+ColumnGroup micromechanics_columns(const Simulation& sim, int layers) {
+  ColumnGroup g;
+  for (const MicroColumn& c : micro_columns())
+    if (c.sample) g.names.push_back(c.name);
+  for (int b = 0; b < layers; ++b)
+    for (const MicroColumn& c : micro_columns())
+      if (c.layer_series) g.names.push_back("layer" + std::to_string(b) + "_" + c.name);
+  g.values = [&sim, layers](std::vector<std::string>& v) {
+    const Micromechanics m = micromechanics(granular_sample(sim), layers);
+    const auto put = [&v](const MicroColumn& c, const MicroRow& r) {
+      v.push_back(c.count ? count(static_cast<long long>(c.value(r))) : g12(c.value(r)));
+    };
+    for (const MicroColumn& c : micro_columns())
+      if (c.sample) put(c, m.sample);
+    for (int b = 0; b < layers; ++b)  // a sample of one height has no bands: zeros
+      for (const MicroColumn& c : micro_columns())
+        if (c.layer_series) put(c, static_cast<std::size_t>(b) < m.bands.size() ? m.bands[static_cast<std::size_t>(b)] : MicroRow{});
+  };
+  return g;
+}
+
 }  // namespace
 
 InitialSizes initial_sizes(const Simulation& sim) {
@@ -97,13 +121,14 @@ std::string timeseries_preamble(const Scene& s) {
                          : "; no energy audit ([output] energy_audit = false)\n");
 }
 
-Columns timeseries_columns(const Simulation& sim, const InitialSizes& initial, const RestMeasure* rest) {
+Columns timeseries_columns(const Simulation& sim, const InitialSizes& initial, const RestMeasure* rest, int layers) {
   Columns c;
   c.push_back(energy_columns(sim));
   if (sim.settings.periodic_width > 0) c.push_back(sliding_work_per_area_column(sim));
   if (!sim.clusters.clusters.empty()) c.push_back(breakage_columns(sim, initial));
   if (!sim.walls.empty()) c.push_back(wall_columns(sim));
   if (rest) c.push_back(rest_columns(*rest));
+  c.push_back(micromechanics_columns(sim, layers));
   return c;
 }
 

@@ -20,7 +20,8 @@ InitialSizes initial_sizes(const Simulation& sim);
 std::string timeseries_preamble(const Scene& s);
 
 // The columns for `sim` (observed before each row); `rest` (null without a [stop] criterion) is
-// measured before each row too. The groups keep references to their arguments.
-Columns timeseries_columns(const Simulation& sim, const InitialSizes& initial, const RestMeasure* rest);
+// measured before each row too; `layers` ([output] layers, 0: none) adds the per-layer
+// micromechanical columns. The groups keep references to their arguments.
+Columns timeseries_columns(const Simulation& sim, const InitialSizes& initial, const RestMeasure* rest, int layers);
 
 }  // namespace dem2d

@@ -21,6 +21,12 @@ const std::vector<Section>& report_sections() {
        "contact and for a dense packing of bonded clusters, against the closed-form bound omega dt < 2 (sqrt(1 + zeta^2) - zeta) "
        "of leapfrog with the dashpot at the half-step velocity (derived in validation/stability/leapfrog_modes.hpp). The "
        "boundary is bisected with a growth test of the kinetic energy (validation/stability/growth_test.hpp)."},
+      {"micromechanics", "Micromechanics: stress tensor, contact network, coarse-grained fields",
+       "The assembly-level measures a run writes (docs/micromechanics.md): the Love-Weber stress tensor (compression "
+       "positive), coordination, fabric and solid fraction, and the coarse-grained fields of dem2d cg, each against a "
+       "closed form or a balance law: static equilibrium against the platen force, a lattice's elastic stress, a column "
+       "under gravity, the kinetic pressure of a gas, mass conservation of the coarse-grained fields. The derivations are "
+       "in the case sources under validation/micromechanics/."},
   };
   return s;
 }
