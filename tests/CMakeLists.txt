@@ -85,6 +85,13 @@ add_test(NAME python.reader
 set_tests_properties(python.reader PROPERTIES LABELS "python;fast" TIMEOUT 300
                      ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>")
 
+# The micromechanics accessors (python/dem2d/micromechanics.py) against a real run and its dem2d cg fields.
+add_test(NAME python.micromechanics
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/python/tests -p "test_micromechanics*.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python.micromechanics PROPERTIES LABELS "python;fast" TIMEOUT 300
+                     ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>")
+
 # docs/schemas: summary.json of real runs and results.json of dem2d-validate and of the committed
 # reports, validated with Debian's python3-jsonschema.
 add_test(NAME schemas.outputs

@@ -18,7 +18,8 @@ set(DEM2D_VALIDATION_CASES
     analytic.momentum_balance analytic.rigid_rotation_dashpots analytic.glued_gravity_audit
     clusters.table1 clusters.mass_conservation clusters.free_cluster clusters.drag_break clusters.overstress
     clusters.angularity
-    micromechanics.static_platen
+    micromechanics.static_platen micromechanics.lattice_elastic micromechanics.gravity_column
+    micromechanics.kinetic_gas micromechanics.cg_balance
     stability.map)
 foreach(case ${DEM2D_VALIDATION_CASES})
   add_test(NAME validation.${case}

@@ -6,6 +6,8 @@
     s = sample_stress(run)              # {"xx", "xy", "yx", "yy", "kinetic_xx", ..., "p", "q", "q_over_p"}
     z = layer_series(run, "coordination")    # numpy array [row, layer] of timeseries.csv's layer<k>_coordination
     s9 = layer_stress(run)              # the same dict as sample_stress, each array [row, layer]
+    f = cg_fields(run, "final")         # a Table of cg/cg_final.csv (dem2d cg RUN --width W --cells NX,NY)
+    y, vx = cg_profile(f, "velocity_x_m_s")   # the field averaged over x, per row of cells
 
 Compression positive; p = (xx + yy)/2, q = sqrt(((xx - yy)/2)^2 + ((xy + yx)/2)^2) (2D). The
 columns themselves are in run.timeseries and run.layers; these functions only gather them.
@@ -61,3 +63,23 @@ def layer_stress(run):
     out = {c: layer_series(run, f"stress_{c}_Pa") for c in ("xx", "xy", "yx", "yy")}
     out["p"], out["q"], out["q_over_p"] = invariants(out["xx"], out["xy"], out["yx"], out["yy"])
     return out
+
+
+def cg_fields(run, suffix="final", folder="cg"):
+    """The Table of <run>/<folder>/cg_<suffix>.csv that `dem2d cg` wrote (None if absent)."""
+    return run.table(f"{folder}/cg_{suffix}.csv")
+
+
+def cg_profile(table, name, weight=None):
+    """A coarse-grained field averaged over x, per row of cells: (y of the rows, values), numpy arrays.
+    With weight (a column name, e.g. density_kg_m3) the average is weighted by it (0 where it is 0)."""
+    y = np.asarray(table["y_m"])
+    v = np.asarray(table[name])
+    w = np.ones_like(v) if weight is None else np.asarray(table[weight])
+    rows = np.unique(y)
+    out = np.zeros(len(rows))
+    for k, yk in enumerate(rows):
+        sel = y == yk
+        total = w[sel].sum()
+        out[k] = (v[sel] * w[sel]).sum() / total if total > 0 else 0.0
+    return rows, out

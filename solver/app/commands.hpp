@@ -14,5 +14,6 @@ int command_run(const std::vector<std::string>& args);
 int command_check(const std::vector<std::string>& args);
 int command_bench(const std::vector<std::string>& args);
 int command_clusters(const std::vector<std::string>& args);
+int command_cg(const std::vector<std::string>& args);
 
 }  // namespace dem2d

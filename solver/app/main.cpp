@@ -1,4 +1,4 @@
-// dem2d command line: run, check, bench, clusters (usage texts: app/usage.cpp). Exit codes: 0 ok, 1 failure, 2 bad input, 3 blow-up.
+// dem2d command line: run, check, bench, clusters, cg (usage texts: app/usage.cpp). Exit codes: 0 ok, 1 failure, 2 bad input, 3 blow-up.
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     if (cmd == "check") return dem2d::command_check(args);
     if (cmd == "bench") return dem2d::command_bench(args);
     if (cmd == "clusters") return dem2d::command_clusters(args);
+    if (cmd == "cg") return dem2d::command_cg(args);
     std::fprintf(stderr, "dem2d: unknown command '%s'\n%s", cmd.c_str(), dem2d::usage_all());
     return 2;
   } catch (const dem2d::InputError& e) {

@@ -37,11 +37,25 @@ const char* kClusters =
     "  The cluster catalogue (Table 2 sizes, geometry, Lees angularity) and, for every type and disc,\n"
     "  what remains when it breaks off, in both declustering modes (compare with the paper's Table 1).\n";
 
+const char* kCg =
+    "usage: dem2d cg RUN_FOLDER --width W --cells NX,NY [--kernel gauss|lucy] [--stride K] [--y LO,HI]\n"
+    "                [--density RHO] [--thickness T] [--out DIR]\n"
+    "  Coarse-grained fields (density, velocity, solid fraction, contact and kinetic stress, wall force\n"
+    "  density; docs/micromechanics.md) of a run's written states (state_<suffix>.csv with their\n"
+    "  contacts_<suffix>.csv), as DIR/cg_<suffix>.csv and DIR/cg_<suffix>.vti and the ParaView series\n"
+    "  DIR/cg.pvd (DIR defaults to RUN_FOLDER/cg).\n"
+    "  --width W        the kernel's standard deviation per axis, m (gauss: cut at 3 W; lucy: cutoff 3.24 W)\n"
+    "  --cells NX,NY    grid cells: x over the periodic width (or the discs' extent), y over the disc\n"
+    "                   centres' extent widened by the cutoff (or LO,HI of --y, m)\n"
+    "  --stride K       every K-th written state in time order (default 1: all)\n"
+    "  --density, --thickness  the discs' material (default: the run's scene.toml or its scene file)\n"
+    "  exit codes: 0 ok, 1 failure, 2 bad input\n";
+
 }  // namespace
 
 const char* usage_all() {
   static const std::string all = std::string("dem2d: 2D DEM with breakable clusters (docs/design.md)\n") + kRun + kCheck +
-                                 kBench + kClusters +
+                                 kBench + kClusters + kCg +
                                  "usage: dem2d --help | dem2d COMMAND --help\n"
                                  "exit codes: 0 ok, 1 failure, 2 bad input, 3 numerical blow-up\n";
   return all.c_str();
@@ -52,6 +66,7 @@ const char* usage_of(const std::string& command) {
   if (command == "check") return kCheck;
   if (command == "bench") return kBench;
   if (command == "clusters") return kClusters;
+  if (command == "cg") return kCg;
   return nullptr;
 }
 

@@ -46,6 +46,17 @@ void add_links(GranularSample& s, const ContactsFile& f) {
   }
 }
 
+GranularSample granular_sample(const DiscStateFile& state, const ContactsFile& contacts, double density, double thickness,
+                               double periodic_width) {
+  GranularSample s;
+  s.periodic_width = periodic_width;
+  s.thickness = thickness;
+  s.discs.reserve(state.discs.size());
+  for (const DiscSpec& d : state.discs) s.discs.push_back(SampleDisc{d.x, d.y, d.radius, density * M_PI * d.radius * d.radius * thickness, d.vx, d.vy, -1});
+  add_links(s, contacts);
+  return s;
+}
+
 GranularSample granular_sample(const Simulation& sim) {
   GranularSample s;
   const Discs& d = sim.discs;

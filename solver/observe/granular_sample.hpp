@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "io/contacts_csv.hpp"
+#include "io/disc_state_csv.hpp"
 
 namespace dem2d {
 
@@ -53,6 +54,11 @@ struct GranularSample {
 
 // The current state of `sim` (after observe()).
 GranularSample granular_sample(const Simulation& sim);
+
+// A written state and its contacts file (the discs' masses from the material's density and the
+// thickness: m = rho pi r^2 t). The files do not say which discs were glued: every disc is free.
+GranularSample granular_sample(const DiscStateFile& state, const ContactsFile& contacts, double density, double thickness,
+                               double periodic_width);
 
 // A sample from a contacts file's rows: its contact, bond and wall rows (any other row is skipped);
 // `discs` hold the discs by id; walls are named in the order first met unless `walls` is given.
