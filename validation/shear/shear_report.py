@@ -28,7 +28,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from validation.shear import golden, make_scenes, paper_comparisons, report_checks
+from validation.shear import golden, make_scenes, paper_comparisons, report_checks, shear_micromechanics
 from validation.shear.report_checks import Checks
 from validation.shear.shear_metrics import cross_section, load_runs, read_csv, read_meta, sample_geometry, shear_cases, stress_kPa, stress_ratio
 
@@ -499,6 +499,8 @@ def main():
                   f"in four classes (up to {', '.join(f'{b:g}' for b in FORCE_CLASSES)} x the largest |F| of both pictures). The chains carry the "
                   "platen's load and the shear from the glued top discs down to the sawtooth.",
                   "reports/figures/shear_force_chains.gp", str(folder.relative_to(report)))
+    if os.path.exists(args.dem2d):  # q/p, coordination, fabric, shear-zone thickness (docs/micromechanics.md)
+        shear_micromechanics.add_micromechanics(ck, runs, out, report, args.dem2d)
     folder = breakage_data(runs, out)
     ck.figure("shear.breakage", "breakage_vs_work", "Breakage factor vs sliding work per unit area (cf. paper Figure 4)",
               "The paper's breakage factor B = D50i / D50f (mass-weighted mean of minimum caliper widths) against the Eq. 2 sliding work "
