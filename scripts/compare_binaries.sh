@@ -16,7 +16,7 @@ set -u
 [ $# -ge 4 ] || { sed -n 2,12p "$0"; exit 2; }
 OLD=$(realpath "$1"); OLD_SRC=$(realpath "$2"); NEW=$(realpath "$3"); NEW_SRC=$(realpath "$4")
 REPO=$(cd "$(dirname "$0")/.." && pwd)
-R=${5:-$(mktemp -d)}
+R=$(realpath -m "${5:-$(mktemp -d)}")
 rm -rf "$R/old" "$R/new"
 for b in old new; do
   bin=$OLD; [ $b = new ] && bin=$NEW
@@ -39,6 +39,7 @@ for f in $( (cd old && find out -type f; cd ../new && find out -type f) | sort -
   case $f in
     */checkpoint.bin) python3 "$REPO/scripts/checkpoint_equal.py" "old/$f" "new/$f" "$OLD_SRC/" "$NEW_SRC/" ;;
     */summary.json) diff <(grep -v -E "$timing" "old/$f") <(grep -v -E "$timing" "new/$f") > /dev/null ;;
+    */scene.toml) diff <(sed "s#$R/old/#$R/new/#g" "old/$f") "new/$f" > /dev/null ;;  # it records its inputs' paths
     *) cmp -s "old/$f" "new/$f" ;;
   esac && continue
   if [ "${COLUMNS_ADDED:-0}" = 1 ]; then
