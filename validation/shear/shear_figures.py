@@ -12,7 +12,7 @@ import subprocess
 from pathlib import Path
 
 from validation.claims import curves
-from validation.shear import make_scenes
+from validation.shear import make_scenes, shear_micromechanics
 from validation.shear.shear_metrics import RATIO_FLOOR, load_runs, read_csv, read_meta, shear_cases, stresses
 
 REPO = Path(__file__).resolve().parents[2]
@@ -255,6 +255,8 @@ def register(ck, runs, out, report, prep_rows, w0_runs=None, dem2d=None):
                   f"in four classes (up to {', '.join(f'{b:g}' for b in FORCE_CLASSES)} x the largest |F| of both pictures). The chains carry the "
                   "platen's load and the shear from the glued top discs down to the sawtooth.",
                   "reports/figures/shear_force_chains.gp", str(folder.relative_to(report)))
+    if dem2d:  # q/p, coordination, fabric, shear-zone thickness (docs/micromechanics.md)
+        shear_micromechanics.add_micromechanics(ck, runs, out, report, dem2d)
     folder = breakage_data(runs, out)
     ck.figure("shear.breakage", "breakage_vs_work", "Breakage factor vs sliding work per unit area (cf. paper Figure 4)",
               "The paper's breakage factor B = D50i / D50f (mass-weighted mean of minimum caliper widths) against the Eq. 2 sliding work "
