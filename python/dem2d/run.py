@@ -1,54 +1,44 @@
 """A run folder written by `dem2d run SCENE --out DIR` (docs/scene_reference.md, "Output files")."""
 
 import json
-import re
+import os
+import tomllib
 from pathlib import Path
 
+from . import frames, snapshots
 from .table import Table
 
-_TIMED = re.compile(r"^(?P<kind>[a-z]+)_t(?P<time>[-+0-9.eE]+)\.csv$")
-_TIME_IN_COMMENT = re.compile(r"time_s\s*=\s*([-+0-9.eE]+)")
 
-
-def _time_of(table):
-    """The time of a <kind>_final.csv: its '# time_s = ...' line, or 'time_s = ...' in a comment."""
-    if "time_s" in table.meta:
-        return float(table.meta["time_s"])
-    with open(table.path) as f:
-        for line in f:
-            if not line.startswith("#"):
-                break
-            m = _TIME_IN_COMMENT.search(line)
-            if m:
-                return float(m.group(1))
-    return float("inf")
-
-
-def _timed_tables(folder, kind):
-    """{time_s: Table} of <kind>_t<time>.csv, plus <kind>_final.csv at its own time (its '# time_s'
-    line; a final table at the time of a timed one replaces it: they hold the same instant)."""
-    found = {}
-    for path in sorted(folder.glob(f"{kind}_t*.csv")):
-        m = _TIMED.match(path.name)
-        if m and m.group("kind") == kind:
-            found[float(m.group("time"))] = path
-    final = folder / f"{kind}_final.csv"
-    if final.exists():
-        table = Table(final)
-        found[_time_of(table)] = table
-    return {t: (v if isinstance(v, Table) else Table(v)) for t, v in sorted(found.items())}
+def _pid_alive(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
 
 
 class Run:
-    """A run folder, read lazily (a file is read the first time it is asked for).
+    """A run folder, read lazily (a file is read the first time it is asked for); docs/python.md.
 
-    timeseries      {column name: numpy array} of timeseries.csv
-    summary         dict of summary.json
-    states          {time_s: Table} of state_t*.csv and state_final.csv
-    contacts        {time_s: Table} of contacts_t*.csv and contacts_final.csv ({} if none)
-    layers          {time_s: Table} of layers_t*.csv and layers_final.csv ({} if none)
-    breakage_events Table of breakage_events.csv (None if the run wrote none)
+    status          how the run ended: summary.json's status ("completed", "blow-up", "not at rest");
+                    without summary.json run.json's ("stopped by signal N"), "running" while the
+                    dem2d process that holds run.lock lives, "incomplete" when it does not (killed)
+    complete        status == "completed"
+    timeseries      {column name: numpy array} of timeseries.csv (a row cut short is left out, with a warning)
+    summary         dict of summary.json (FileNotFoundError, saying the status, for a run that did not end)
+    provenance      dict of run.json (the scene, its inputs' hashes, start time, PID, status), or None
+    scene           dict of scene.toml (the scene as the run read it, with its [case] table), or None
+    dt              the time step, s
+    snapshots       [Snapshot] of every written state, by time (snapshots.py)
+    state_at(t), contacts_at(t), clusters_at(t), layers_at(t), snapshot_at(t)
+                    the state written nearest to time t (within `tolerance`, default one time step;
+                    the final state included) and the files beside it
+    states, contacts, clusters, layers   {time_s: Table (clusters: dict)} of every snapshot that has one
     final_state     Table of state_final.csv
+    breakage_events Table of breakage_events.csv (None if the run wrote none)
+    frames          [Frame] of the VTK frames, by step (frames.py; reading one needs python3-vtk9)
     table(name)     Table of any CSV file of the folder by name (None if absent)
     files(pattern)  the paths of the folder matching a glob pattern (vtk/*.vtp, ...)
     """
@@ -65,30 +55,107 @@ class Run:
             self._cache[key] = make()
         return self._cache[key]
 
+    def _json(self, name):
+        path = self.folder / name
+        return json.loads(path.read_text()) if path.exists() else None
+
+    # how it ended, where it came from
+    @property
+    def status(self):
+        summary = self._json("summary.json")
+        if summary is not None:
+            return summary["status"]
+        manifest = self._json("run.json")
+        if manifest is None:
+            return "unknown"
+        if manifest.get("status") != "running":
+            return manifest.get("status", "unknown")
+        lock = self.folder / "run.lock"
+        pid = int(lock.read_text().split()[0]) if lock.exists() and lock.read_text().split() else 0
+        return "running" if pid > 0 and _pid_alive(pid) else "incomplete"
+
+    @property
+    def complete(self):
+        return self.status == "completed"
+
+    @property
+    def summary(self):
+        def read():
+            summary = self._json("summary.json")
+            if summary is None:
+                raise FileNotFoundError(f"{self.folder}/summary.json: none, the run did not end (status: {self.status}); "
+                                        "its timeseries and the states written so far can be read")
+            return summary
+        return self._once("summary", read)
+
+    @property
+    def provenance(self):
+        return self._once("provenance", lambda: self._json("run.json"))
+
+    @property
+    def scene(self):
+        path = self.folder / "scene.toml"
+        return self._once("scene", lambda: tomllib.loads(path.read_text()) if path.exists() else None)
+
+    @property
+    def dt(self):
+        """The time step: summary.json's dt_s, else time / step of a written state or of the last time-series row."""
+        def find():
+            summary = self._json("summary.json")
+            if summary is not None:
+                return summary["dt_s"]
+            for snap in reversed(self.snapshots):
+                if snap.step:
+                    return snap.time_s / snap.step
+            steps, times = self.timeseries["step"], self.timeseries["time_s"]
+            if len(steps) and steps[-1] > 0:
+                return float(times[-1] / steps[-1])
+            raise ValueError(f"{self.folder}: the time step is not known (no summary.json, no state, no time-series row after step 0)")
+        return self._once("dt", find)
+
+    # the time series
     @property
     def timeseries_table(self):
         return self._once("timeseries", lambda: Table(self.folder / "timeseries.csv"))
 
     @property
     def timeseries(self):
-        table = self.timeseries_table
-        return {name: table[name] for name in table.columns}
+        return self.timeseries_table.arrays()
 
+    # the written states and their companions
     @property
-    def summary(self):
-        return self._once("summary", lambda: json.loads((self.folder / "summary.json").read_text()))
+    def snapshots(self):
+        return self._once("snapshots", lambda: snapshots.find_snapshots(self.folder))
 
-    @property
-    def states(self):
-        return self._once("states", lambda: _timed_tables(self.folder, "state"))
+    def snapshot_at(self, t, tolerance=None):
+        return snapshots.nearest(self.snapshots, t, self.dt if tolerance is None else tolerance)
 
-    @property
-    def contacts(self):
-        return self._once("contacts", lambda: _timed_tables(self.folder, "contacts"))
+    def state_at(self, t, tolerance=None):
+        return self.snapshot_at(t, tolerance).state
 
-    @property
-    def layers(self):
-        return self._once("layers", lambda: _timed_tables(self.folder, "layers"))
+    def _beside_state(self, kind, t, tolerance):
+        snap = self.snapshot_at(t, tolerance)
+        value = getattr(snap, kind)
+        if value is None:
+            raise KeyError(f"{snap.state_path}: no {kind} file beside it")
+        return value
+
+    def contacts_at(self, t, tolerance=None):
+        return self._beside_state("contacts", t, tolerance)
+
+    def clusters_at(self, t, tolerance=None):
+        return self._beside_state("clusters", t, tolerance)
+
+    def layers_at(self, t, tolerance=None):
+        return self._beside_state("layers", t, tolerance)
+
+    def _by_time(self, kind):
+        return {s.time_s: getattr(s, kind) for s in self.snapshots if getattr(s, kind) is not None}
+
+    states = property(lambda self: self._by_time("state"))
+    contacts = property(lambda self: self._by_time("contacts"))
+    clusters = property(lambda self: self._by_time("clusters"))
+    layers = property(lambda self: self._by_time("layers"))
 
     @property
     def final_state(self):
@@ -98,6 +165,10 @@ class Run:
     def breakage_events(self):
         path = self.folder / "breakage_events.csv"
         return self._once("breakage_events", lambda: Table(path) if path.exists() else None)
+
+    @property
+    def frames(self):
+        return self._once("frames", lambda: frames.find_frames(self.folder, lambda: self.dt))
 
     def table(self, name):
         """The Table of the CSV file `name` of the folder, or None when the run did not write it."""
