@@ -21,6 +21,19 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
 find_package(Boost 1.70 REQUIRED COMPONENTS unit_test_framework)
 find_package(toml11 REQUIRED)
+find_package(ZLIB)  # optional: compresses the binary VTK frames
+
+# Install: `cmake --install build [--prefix P]` puts dem2d in P/bin and the reference data it reads at
+# run time in P/share/dem2d/reference_data; dem2d finds it relative to itself (solver/io/reference_data.hpp,
+# or $DEM2D_DATA). The build tree gets the same layout: build/share/dem2d/reference_data links to the source's.
+include(GNUInstallDirs)
+file(RELATIVE_PATH DEM2D_DATA_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/dem2d/reference_data)
+get_filename_component(DEM2D_BUILD_DATA ${CMAKE_BINARY_DIR}/bin/${DEM2D_DATA_FROM_BIN} ABSOLUTE)
+get_filename_component(DEM2D_BUILD_DATA_PARENT ${DEM2D_BUILD_DATA} DIRECTORY)
+file(MAKE_DIRECTORY ${DEM2D_BUILD_DATA_PARENT})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/reference_data ${DEM2D_BUILD_DATA} SYMBOLIC)
+file(GLOB DEM2D_REFERENCE_DATA ${PROJECT_SOURCE_DIR}/reference_data/*.csv)
+install(FILES ${DEM2D_REFERENCE_DATA} ${PROJECT_SOURCE_DIR}/reference_data/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/dem2d/reference_data)
 
 enable_testing()
 add_subdirectory(solver)

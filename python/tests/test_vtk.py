@@ -1,12 +1,18 @@
 """The VTK frames and run.pvd of a real run (reader_scene.toml), opened with VTK itself (Debian's
 python3-vtk9): vtkXMLDataParser for the collection, vtkXMLPolyDataReader for every frame. Checks the
 counts (discs, contacts against the time series, bonds, wall and cell lines), the times (run.pvd's
-timestep = step x dt = each frame's TimeValue) and the arrays (names, sizes, forces consistent).
+timestep = step x dt = each frame's TimeValue), the arrays (names, sizes, forces consistent), the
+final state as the last frame (its discs and forces are the state and contacts files' numbers, bit
+for bit), the binary encoding (appended, zlib) and the ASCII option giving the same numbers.
 """
 
 import math
 import re
+import shutil
+import subprocess
+import tempfile
 import unittest
+from pathlib import Path
 
 import numpy
 from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -14,7 +20,7 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 from vtkmodules.vtkIOXMLParser import vtkXMLDataParser
 
 import run_fixture
-from dem2d import load_run
+from dem2d import load_run, read_rows
 
 
 def read_vtp(path):
@@ -63,7 +69,9 @@ class VtkTest(unittest.TestCase):
         self.assertEqual(self.root_type, "Collection")
         dt = self.dem.summary["dt_s"]
         steps = sorted({int(re.search(r"_(\d{9})\.vtp$", f).group(1)) for _, _, f in self.entries})
-        self.assertEqual(steps, list(range(12000, self.dem.summary["steps_done"] + 1, 12000)))  # vtk_interval_steps
+        done = self.dem.summary["steps_done"]
+        self.assertNotEqual(done % 12000, 0)  # so that the final frame is one of its own
+        self.assertEqual(steps, list(range(12000, done + 1, 12000)) + [done])  # vtk_interval_steps, then the final state
         self.assertEqual(len(self.entries), 3 * len(steps))
         for time, part, name in self.entries:
             step = int(name[-13:-4])
@@ -86,7 +94,7 @@ class VtkTest(unittest.TestCase):
             self.assertEqual(poly.GetNumberOfPoints(), n)
             self.assertEqual(poly.GetNumberOfVerts(), n)
             data = poly.GetPointData()
-            for array in ("id", "radius", "velocity", "omega", "cluster", "sliding_work"):
+            for array in ("id", "radius", "theta", "velocity", "omega", "force", "torque", "cluster", "sliding_work"):
                 self.assertEqual(data.GetArray(array).GetNumberOfTuples(), n, array)
             self.assertEqual(sorted(vtk_to_numpy(data.GetArray("id")).astype(int)), list(range(n)))
             self.assertTrue(numpy.all(vtk_to_numpy(data.GetArray("radius")) > 0))
@@ -104,15 +112,16 @@ class VtkTest(unittest.TestCase):
             kind = cell_array(forces, "kind")
             fn, ft, force = cell_array(forces, "fn"), cell_array(forces, "ft"), cell_array(forces, "force")
             self.assertEqual(forces.GetNumberOfLines(), len(kind))
-            for a in (fn, ft, force, cell_array(forces, "id_i"), cell_array(forces, "id_j"), cell_array(forces, "wall")):
+            for a in (fn, ft, force, cell_array(forces, "id_i"), cell_array(forces, "id_j"), cell_array(forces, "wall"),
+                      cell_array(forces, "normal"), cell_array(forces, "point"), cell_array(forces, "overlap"), cell_array(forces, "sliding")):
                 self.assertEqual(len(a), len(kind))
+            type(self).wall_ft = numpy.concatenate([getattr(self, "wall_ft", numpy.array([])), ft[kind == 2]])
             # the time series counts touching disc-disc pairs and disc-wall features: the same lines
             row = int(numpy.flatnonzero(series["step"] == step)[0])
             self.assertEqual(int(numpy.sum(kind != 1)), int(series["contacts"][row]), name)
             type(self).contact_lines = getattr(self, "contact_lines", 0) + int(numpy.sum(kind == 0))
-            self.assertTrue(numpy.all(fn[kind != 1] > 0))
-            self.assertTrue(numpy.all(ft >= 0))
-            numpy.testing.assert_allclose(force, numpy.hypot(fn, ft), rtol=1e-8)
+            self.assertTrue(numpy.all(fn[kind != 1] >= 0))  # no tension in a contact (the dashpot never pulls)
+            numpy.testing.assert_allclose(force, numpy.hypot(fn, ft), rtol=1e-15)
             # every line starts at its first disc's centre and is no longer than the two radii
             ids = vtk_to_numpy(discs.GetPointData().GetArray("id")).astype(int)
             radius = vtk_to_numpy(discs.GetPointData().GetArray("radius"))
@@ -131,6 +140,67 @@ class VtkTest(unittest.TestCase):
         self.assertEqual(bonds_seen, sorted(bonds_seen, reverse=True))
         self.assertGreater(bonds_seen[0], bonds_seen[-1])
         self.assertGreater(self.contact_lines, 0, "no frame with a contact: the test would check nothing")
+        # the sawtooth's wall contacts carry their tangential force, signed along t = (-ny, nx)
+        self.assertGreater(len(self.wall_ft), 0)
+        self.assertTrue(numpy.any(self.wall_ft > 0) and numpy.any(self.wall_ft < 0), self.wall_ft)
+
+    def test_the_last_frame_is_the_final_state_and_its_contacts_bit_for_bit(self):
+        last = self.dem.frames[-1]
+        self.assertEqual(last.step, self.dem.summary["steps_done"])
+        discs, state = last.discs, self.dem.final_state
+        numpy.testing.assert_array_equal(discs["id"], state["id"])
+        for vtk_name, column in (("theta", "theta"), ("radius", "radius"), ("omega", "omega"), ("sliding_work", "sliding_work"),
+                                 ("cluster", "cluster")):
+            numpy.testing.assert_array_equal(discs[vtk_name], state[column], vtk_name)
+        numpy.testing.assert_array_equal(discs["points"][:, 0], state["x"])
+        numpy.testing.assert_array_equal(discs["velocity"][:, 1], state["vy"])
+        self.assertTrue(numpy.any(discs["theta"] != 0))
+        # force and torque: those the step applied, as the contacts file's "disc" rows give them
+        disc_rows = [r for r in read_rows(self.folder / "contacts_final.csv") if r["kind"] == "disc"]
+        if disc_rows:  # the layout before the continuation's rows moved to a file of their own
+            by_id = {int(r["id_i"]): r for r in disc_rows}
+            numpy.testing.assert_array_equal(discs["force"][:, 0], [by_id[i]["fx"] for i in discs["id"]])
+            numpy.testing.assert_array_equal(discs["torque"], [by_id[i]["torque"] for i in discs["id"]])
+        # the force chains: the contacts file's rows, with its fn (spring and dashpot) and signed ft
+        forces, contacts = last.forces, self.dem.contacts_at(self.dem.summary["time_s"])
+        self.assertEqual(len(forces["kind"]), len(contacts))
+        code = {"contact": 0, "bond": 1, "wall": 2}
+        numpy.testing.assert_array_equal(forces["kind"], [code[k] for k in contacts["kind"]])
+        for name in ("id_i", "fn", "ft", "overlap"):
+            numpy.testing.assert_array_equal(forces[name], contacts[name], name)
+        numpy.testing.assert_array_equal(forces["normal"][:, 0], contacts["nx"])
+        numpy.testing.assert_array_equal(forces["point"][:, 1], contacts["y"])
+        numpy.testing.assert_array_equal(forces["id_j"], contacts["id_j"])  # -1 for a wall contact in both
+
+    def test_frames_are_binary_and_zlib_compressed_by_default(self):
+        head = (self.folder / self.entries[0][2]).read_bytes()[:1000].decode("latin-1")
+        self.assertIn('compressor="vtkZLibDataCompressor"', head)
+        self.assertIn('format="appended"', head)
+        self.assertIn('<AppendedData encoding="raw">', (self.folder / self.entries[0][2]).read_bytes().decode("latin-1"))
+
+    def test_the_ascii_option_writes_the_same_numbers(self):
+        folder = Path(tempfile.mkdtemp(prefix="dem2d_vtk_ascii_"))
+        try:
+            scene = (run_fixture.HERE / "reader_scene.toml").read_text().replace("[output]\n", '[output]\nvtk_format = "ascii"\n')
+            (folder / "scene.toml").write_text(scene)
+            subprocess.run([run_fixture.dem2d(), "run", str(folder / "scene.toml"), "--out", str(folder / "out"), "--quiet"], check=True)
+            ascii_run = load_run(folder / "out")
+            self.assertEqual(len(ascii_run.frames), len(self.dem.frames))
+            text = ascii_run.frames[-1].files["forces"].read_text()
+            self.assertIn('format="ascii"', text)
+            self.assertNotIn("AppendedData", text)
+            for mine, theirs in zip(ascii_run.frames, self.dem.frames):
+                for part in ("discs", "forces", "walls"):
+                    a, b = getattr(mine, part), getattr(theirs, part)
+                    self.assertEqual(sorted(a), sorted(b))
+                    for name in a:
+                        numpy.testing.assert_array_equal(a[name], b[name], f"{part} {name} at step {mine.step}")
+            (folder / "bad.toml").write_text(scene.replace('vtk_format = "ascii"', 'vtk_format = "xml"'))
+            refused = subprocess.run([run_fixture.dem2d(), "check", str(folder / "bad.toml")], capture_output=True, text=True)
+            self.assertEqual(refused.returncode, 2)
+            self.assertIn("output.vtk_format", refused.stderr)
+        finally:
+            shutil.rmtree(folder)
 
     def test_walls_and_the_periodic_cell(self):
         width = float(self.dem.final_state.meta["periodic_width_m"])

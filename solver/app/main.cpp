@@ -1,4 +1,4 @@
-// dem2d command line: run, check, bench, clusters (usage texts: app/usage.cpp). Exit codes: 0 ok, 1 failure, 2 bad input, 3 blow-up.
+// dem2d command line: run, check, bench, clusters, --version (usage texts and the one list of exit codes: app/usage.cpp).
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -7,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/usage.hpp"
+#include "app/version.hpp"
 #include "io/input_error.hpp"
 
 int main(int argc, char** argv) {
@@ -14,6 +15,10 @@ int main(int argc, char** argv) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::fputs(dem2d::usage_all(), args.empty() ? stderr : stdout);
     return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::fputs(dem2d::version_text().c_str(), stdout);
+    return 0;
   }
   const std::string cmd = args[0];
   args.erase(args.begin());

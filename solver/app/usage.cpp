@@ -15,13 +15,12 @@ const char* kRun =
     "                        refused, exit code 2)\n"
     "  --quiet               no progress on stderr\n"
     "  --resume              continue from DIR/checkpoint.bin, bit-identical to an uninterrupted run\n"
-    "  --overwrite           remove another run's outputs from DIR first (docs/scene_reference.md, \"Output folder\")\n"
-    "  exit codes: 0 ok, 1 failure, 2 bad input, 3 numerical blow-up, 4 not at rest ([stop]),\n"
-    "              128 + signal when stopped by SIGINT/SIGTERM (a checkpoint is written)\n";
+    "  --overwrite           remove another run's outputs from DIR first (docs/scene_reference.md, \"Output folder\")\n";
 const char* kCheck =
-    "usage: dem2d check SCENE.toml\n"
-    "  Checks a scene file and prints the discs, walls, derived time step and steps; nothing is written.\n"
-    "  exit codes: 0 ok, 2 bad input (the message names the file, line, key and reason)\n";
+    "usage: dem2d check [SCENE.toml]\n"
+    "  Checks the installation: the reference data (the paper's tables) is found ($DEM2D_DATA, else\n"
+    "  ../share/dem2d/reference_data beside the binary) and readable; prints where. Given a scene, also\n"
+    "  checks it and prints the discs, walls, derived time step and steps. Nothing is written.\n";
 const char* kBench =
     "usage: dem2d bench [--n N,...] [--steps S] [--repeats R] [--scenes discs,clusters-C5A] [--cluster-grains G]\n"
     "                   [--state FILE] [--json FILE] [--write-state DIR]\n"
@@ -36,22 +35,38 @@ const char* kClusters =
     "usage: dem2d clusters [--json]\n"
     "  The cluster catalogue (Table 2 sizes, geometry, Lees angularity) and, for every type and disc,\n"
     "  what remains when it breaks off, in both declustering modes (compare with the paper's Table 1).\n";
+const char* kVersion =
+    "usage: dem2d --version\n"
+    "  The version, the git commit it was built from (and whether the tree had changes), the build type\n"
+    "  and the compiler.\n";
+
+// The one list of exit codes (docs/scene_reference.md "Exit codes"; run/run_end.hpp decides 3, 4 and 128 + N).
+const char* kExitCodes =
+    "exit codes (every command):\n"
+    "  0        ok\n"
+    "  1        failure (an unexpected error, a failed write, reference data not found)\n"
+    "  2        bad input: the scene, a file it names, the command line or the output folder refused\n"
+    "  3        numerical blow-up (run: the last good state is written)\n"
+    "  4        not at rest (run: duration reached without meeting [stop])\n"
+    "  128 + N  stopped by signal N (run: SIGINT 130, SIGTERM 143; a checkpoint to --resume from)\n";
+
+std::string with_exit_codes(const char* usage) { return std::string(usage) + kExitCodes; }
 
 }  // namespace
 
 const char* usage_all() {
-  static const std::string all = std::string("dem2d: 2D DEM with breakable clusters (docs/design.md)\n") + kRun + kCheck +
-                                 kBench + kClusters +
-                                 "usage: dem2d --help | dem2d COMMAND --help\n"
-                                 "exit codes: 0 ok, 1 failure, 2 bad input, 3 numerical blow-up\n";
+  static const std::string all = std::string("dem2d: 2D DEM with breakable clusters (docs/design.md)\n") + kRun + kCheck + kBench +
+                                 kClusters + kVersion + "usage: dem2d --help | dem2d COMMAND --help\n" + kExitCodes;
   return all.c_str();
 }
 
 const char* usage_of(const std::string& command) {
-  if (command == "run") return kRun;
-  if (command == "check") return kCheck;
-  if (command == "bench") return kBench;
-  if (command == "clusters") return kClusters;
+  static const std::string run = with_exit_codes(kRun), check = with_exit_codes(kCheck), bench = with_exit_codes(kBench),
+                           clusters = with_exit_codes(kClusters);
+  if (command == "run") return run.c_str();
+  if (command == "check") return check.c_str();
+  if (command == "bench") return bench.c_str();
+  if (command == "clusters") return clusters.c_str();
   return nullptr;
 }
 

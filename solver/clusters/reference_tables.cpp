@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "io/reference_data.hpp"
+
 namespace dem2d::clusters {
 namespace {
 
@@ -154,12 +156,8 @@ std::vector<AngularityRow> load_angularity_lees(const std::string& path) {
   return rows;
 }
 
-std::string default_table1_path() {
-  return std::string(DEM2D_SOURCE_DIR) + "/reference_data/table1_declustering.csv";
-}
+std::string default_table1_path() { return reference_data_file("table1_declustering.csv"); }
 
-std::string default_angularity_lees_path() {
-  return std::string(DEM2D_SOURCE_DIR) + "/reference_data/angularity_lees.csv";
-}
+std::string default_angularity_lees_path() { return reference_data_file("angularity_lees.csv"); }
 
 }  // namespace dem2d::clusters

@@ -46,7 +46,8 @@ std::vector<DiscDiameterRow> load_table2(const std::string& path);
 // reference_data/angularity_lees.csv: header `type,lees_angularity`.
 std::vector<AngularityRow> load_angularity_lees(const std::string& path);
 
-// Paths inside the source tree (compile definition DEM2D_SOURCE_DIR of dem2d_lib).
+// Their paths in the reference data folder (io/reference_data.hpp: $DEM2D_DATA or beside the binary);
+// std::runtime_error when not found.
 std::string default_table1_path();
 std::string default_angularity_lees_path();
 

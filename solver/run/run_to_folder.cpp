@@ -100,6 +100,8 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
   std::sort(state_times.begin(), state_times.end());
   double last_print = 0;
   if (s.vtk_interval > 0) std::filesystem::create_directories(folder.path("vtk"));
+  const VtkEncoding vtk_encoding = s.vtk_ascii ? VtkEncoding::ascii : VtkEncoding::binary;
+  long last_frame = -1;  // the step of the last VTK frame written
   RunEnd end;
   const StopSignals signals;
   for (long k = first_step; k <= s.steps && !initial_blow_up; ++k) {
@@ -127,7 +129,8 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
     }
     if (s.vtk_interval > 0 && k % s.vtk_interval == 0) {  // discs, force chains and walls (snapshot/vtk_collection.hpp)
       sim.observe();
-      for (const auto& [name, text] : vtk_frame(sim, k, s.settings.dt)) folder.write(name, text);
+      for (const auto& [name, text] : vtk_frame(sim, k, s.settings.dt, vtk_encoding)) folder.write(name, text);
+      last_frame = k;
     }
     const bool stop_now = signals.pending() != 0 && (row_due || k % kSignalCheckSteps == 0);
     if (k < s.steps && ((row_due && k % s.checkpoint_interval == 0) || stop_now)) {
@@ -164,6 +167,8 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
   if (!blew_up) {
     sim.observe();
     write_state(folder, WriteMode::staged, s, layer_ref, sim, "final");
+    if (s.vtk_interval > 0 && sim.step_count() != last_frame)  // the final state is the last frame
+      for (const auto& [name, text] : vtk_frame(sim, static_cast<long>(sim.step_count()), s.settings.dt, vtk_encoding)) folder.stage(name, text);
   }
   folder.note_written("timeseries.csv");
   if (s.vtk_interval > 0) folder.stage("run.pvd", vtk_collection(folder.written(), s.settings.dt));  // ParaView's time series
@@ -188,6 +193,9 @@ int run_to_folder(const Scene& s, const RunOptions& opt) {
     std::fprintf(stderr, "dem2d: %s: not at rest after %g s (%s); the final state is written, but the [stop] criterion was not met\n",
                  s.file.c_str(), sim.time(), rest_now.describe().c_str());
   }
+  if (end.kind == RunEnd::completed && opt.progress)
+    std::fprintf(stderr, "dem2d: %lld steps done (%s%ld requested); outputs in %s\n", static_cast<long long>(sim.step_count()),
+                 report.at_rest ? "stopped at rest; " : "", s.steps, opt.out_dir.c_str());
   return end.exit_code();
 }
 

@@ -60,6 +60,7 @@ struct Scene {
   long output_interval = 0;    // steps between time-series rows
   std::vector<double> state_times;  // s
   long vtk_interval = 0;       // steps; 0: no VTK
+  bool vtk_ascii = false;      // [output] vtk_format = "ascii" (default "binary": io/vtk_polydata.hpp)
   int layers = 0;              // layer profiles (observe/layer_profile.hpp); 0: none
   long checkpoint_interval = 0;  // steps between checkpoints (a multiple of output_interval); 0: default
   bool contacts_output = true;  // a contacts file beside every written disc state

@@ -271,6 +271,7 @@ void read_output(TomlTable& t, Scene& s) {
   s.output_interval = t.integer("interval_steps", 0, 1, 1000000000);
   s.state_times = t.numbers("state_times_s", Range::non_negative());
   s.vtk_interval = t.integer("vtk_interval_steps", 0, 0, 1000000000);
+  s.vtk_ascii = t.text("vtk_format", "binary", {"binary", "ascii"}) == "ascii";
   s.layers = static_cast<int>(t.integer("layers", 0, 0, 10000));
   s.settings.energy_audit = t.boolean("energy_audit", s.settings.energy_audit);
   s.checkpoint_interval = t.integer("checkpoint_interval_steps", 0, 1, 1000000000000L);

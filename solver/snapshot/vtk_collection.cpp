@@ -7,7 +7,7 @@
 
 #include "snapshot/vtk_forces.hpp"
 #include "snapshot/vtk_walls.hpp"
-#include "snapshot/vtk_writer.hpp"
+#include "snapshot/vtk_discs.hpp"
 
 namespace dem2d {
 namespace {
@@ -20,9 +20,11 @@ std::string frame_name(int part, long step) {
 }
 }  // namespace
 
-std::vector<std::pair<std::string, std::string>> vtk_frame(const Simulation& sim, long step, double dt) {
+std::vector<std::pair<std::string, std::string>> vtk_frame(const Simulation& sim, long step, double dt, VtkEncoding encoding) {
   const double t = static_cast<double>(step) * dt;
-  return {{frame_name(0, step), vtk_polydata(sim, t)}, {frame_name(1, step), vtk_force_chains(sim, t)}, {frame_name(2, step), vtk_walls(sim, t)}};
+  return {{frame_name(0, step), vtk_discs(sim, t, encoding)},
+          {frame_name(1, step), vtk_force_chains(sim, t, encoding)},
+          {frame_name(2, step), vtk_walls(sim, t, encoding)}};
 }
 
 std::string vtk_collection(const std::vector<std::string>& written, double dt) {

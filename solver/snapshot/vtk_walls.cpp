@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "io/vtk_lines.hpp"
 #include "sim/simulation.hpp"
 
 namespace dem2d {
@@ -34,10 +33,11 @@ Box drawing_box(const Simulation& sim) {
 
 }  // namespace
 
-std::string vtk_walls(const Simulation& sim, double time_s) {
+std::string vtk_walls(const Simulation& sim, double time_s, VtkEncoding encoding) {
   const double W = sim.settings.periodic_width;
   const Box box = drawing_box(sim);
-  VtkLines l;
+  VtkPolyData l;
+  VtkArray &kind = l.cell_array("kind", VtkArray::int32), &wall = l.cell_array("wall", VtkArray::int32);
   for (std::size_t k = 0; k < sim.walls.size(); ++k) {
     const Wall& w = sim.walls[k];
     if (w.shape == WallShape::sawtooth) {
@@ -65,18 +65,16 @@ std::string vtk_walls(const Simulation& sim, double time_s) {
       l.point(w.ox + s1 * tx, w.oy + s1 * ty);
     }
     l.end_cell();
-    l.array("kind", true).values.push_back(0);
-    l.array("wall", true).values.push_back(static_cast<double>(k));
+    kind.values.push_back(0);
+    wall.values.push_back(static_cast<double>(k));
   }
   if (W > 0)
     for (const double x : {0.0, W}) {
       l.segment(x, box.y0, x, box.y1);
-      l.array("kind", true).values.push_back(1);
-      l.array("wall", true).values.push_back(-1);
+      kind.values.push_back(1);
+      wall.values.push_back(-1);
     }
-  l.array("kind", true);
-  l.array("wall", true);
-  return vtk_lines_polydata(l, time_s);
+  return vtk_polydata_xml(l, time_s, encoding);
 }
 
 }  // namespace dem2d
