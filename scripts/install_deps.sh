@@ -4,7 +4,7 @@
 #   install_deps.sh --cluster   also slurm-wlm and munge, for make test-cluster
 set -euo pipefail
 pkgs=(build-essential cmake git libeigen3-dev libgsl-dev libboost-test-dev libtoml11-dev gnuplot-nox fonts-dejavu-core valgrind clang libclang-rt-14-dev snakemake
-      python3-numpy python3-jsonschema python3-vtk9 chromium)
+      python3-numpy python3-jsonschema python3-vtk9 chromium zlib1g-dev python3-venv python3-setuptools python3-wheel python3-pip)
 [ "${1:-}" = --cluster ] && pkgs+=(slurm-wlm munge)
 missing=()
 for p in "${pkgs[@]}"; do

@@ -68,6 +68,17 @@ foreach(scene ${DEM2D_GOLDEN_SCENES})
   set_tests_properties(golden.${name} PROPERTIES LABELS "golden" TIMEOUT 300)
 endforeach()
 
+# Every example README's output block is what its run prints (examples/readme_outputs.py; a regression,
+# label golden: the Release build's numbers).
+add_test(NAME golden.example_readmes COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/readme_outputs.py --dem2d $<TARGET_FILE:dem2d> check)
+set_tests_properties(golden.example_readmes PROPERTIES LABELS "golden" TIMEOUT 300)
+
+# What the documentation says about the committed scenes (teeth, presets, the shear report's steps).
+add_test(NAME docs.scene_statements
+         COMMAND python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/docs -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.scene_statements PROPERTIES LABELS "fast" TIMEOUT 60)
+
 # The committed per-grain-type golden scenes are what tests/golden/make_grain_scenes.py writes.
 add_test(NAME golden.grain_scenes_current COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/golden/make_grain_scenes.py --check)
 set_tests_properties(golden.grain_scenes_current PROPERTIES LABELS "golden;fast" TIMEOUT 60)
@@ -92,6 +103,20 @@ add_test(NAME schemas.outputs
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(schemas.outputs PROPERTIES LABELS "python;fast" TIMEOUT 300
                      ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>;DEM2D_VALIDATE=$<TARGET_FILE:dem2d-validate>")
+
+# The reader installed as docs/python.md says, offline: a venv with Debian's site packages,
+# pip install --no-build-isolation ./python, no package index; then used from outside the repository.
+add_test(NAME python.venv_install
+         COMMAND bash ${PROJECT_SOURCE_DIR}/python/tests/test_venv_install.sh $<TARGET_FILE:dem2d> ${PROJECT_SOURCE_DIR})
+set_tests_properties(python.venv_install PROPERTIES LABELS "python;fast" TIMEOUT 300)
+
+# Identity and install: dem2d --version and the one list of exit codes (help texts, docs); cmake --install
+# into a scratch prefix, moved, with the reference data found beside the binary or by DEM2D_DATA.
+add_test(NAME cli.test_identity COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_identity.sh $<TARGET_FILE:dem2d> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.test_identity PROPERTIES LABELS "cli;fast" TIMEOUT 60)
+add_test(NAME install.relocatable
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR} $<TARGET_FILE:dem2d> ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.relocatable PROPERTIES LABELS "cli;fast" TIMEOUT 300)
 
 # The VTK frames and run.pvd of a real run, opened with VTK's own readers (Debian's python3-vtk9).
 add_test(NAME python.vtk_frames

@@ -419,7 +419,7 @@ def section_text(profile, runs):
         f"The paper's interface shear test (section IV), profile '{profile}': {p['grains']} grains in a {p['width_m'] * 1e3:g} mm wide periodic domain, "
         f"{p['teeth']} sawtooth teeth at +-45 degrees, shear {p['shear_displacement_m'] * 1e3:g} mm at {c['shear_velocity_m_s']} m/s, "
         f"mu = 0.4, kn = kt = 1.2e6 N/m, damping ratio {c['damping_ratio']}, density {c['density_kg_m3']:g} kg/m^3, size scale {c['size_scale']:g}, "
-        f"step {c['dt_fraction']} x the critical step. Scenes: validation/shear/scenes/{profile}/ (written by validation/shear/make_scenes.py); "
+        f"step {c['shear_dt_fraction']} x the critical step (sample preparation {c['dt_fraction']}). Scenes: validation/shear/scenes/{profile}/ (written by validation/shear/make_scenes.py); "
         f"runs: runs/{profile}/; per-case numbers: shear/cases.csv and shear/samples.csv beside this report.",
         "",
         "Preparation: random grains (seeded) consolidated by a servo-controlled top boundary until at rest (unbalanced force ratio <= 1e-3, "
