@@ -4,6 +4,11 @@
 #include <filesystem>
 #include <stdexcept>
 
+// CMakeLists.txt derives it from the install directories; this is their default layout (bin/, share/)
+#ifndef DEM2D_DATA_FROM_BIN
+#define DEM2D_DATA_FROM_BIN "../share/dem2d/reference_data"
+#endif
+
 namespace dem2d {
 
 namespace fs = std::filesystem;

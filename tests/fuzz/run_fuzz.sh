@@ -14,6 +14,7 @@ OUT="$ROOT/build-fuzz"
 CXX="${CXX_FUZZ:-clang++}"
 JOBS="${JOBS:-2}"
 mkdir -p "$OUT/obj" "$OUT/artifacts"
+export DEM2D_DATA="$ROOT/reference_data"  # the fuzz binaries live in build-fuzz/, not beside share/dem2d (solver/io/reference_data.hpp)
 
 CXXFLAGS=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
           -I"$ROOT/solver" -I/usr/include/eigen3 -I/usr/include -DDEM2D_SOURCE_DIR="\"$ROOT\"")
