@@ -174,7 +174,10 @@ class VtkTest(unittest.TestCase):
 
     def test_frames_are_binary_and_zlib_compressed_by_default(self):
         head = (self.folder / self.entries[0][2]).read_bytes()[:1000].decode("latin-1")
-        self.assertIn('compressor="vtkZLibDataCompressor"', head)
+        version = subprocess.run([run_fixture.dem2d(), "--version"], capture_output=True, text=True, check=True).stdout
+        zlib = "VTK frame compression zlib " in version  # dem2d built with zlib (scripts/install_deps.sh installs it)
+        self.assertIn("VTK frame compression ", version)
+        self.assertEqual('compressor="vtkZLibDataCompressor"' in head, zlib, version)
         self.assertIn('format="appended"', head)
         self.assertIn('<AppendedData encoding="raw">', (self.folder / self.entries[0][2]).read_bytes().decode("latin-1"))
 

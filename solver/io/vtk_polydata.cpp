@@ -33,8 +33,6 @@ VtkArray& array_in(std::deque<VtkArray>& arrays, const std::string& name, VtkArr
   return arrays.back();
 }
 
-constexpr std::size_t kBlockBytes = 32768;  // VTK's own writer's block size
-
 template <class T>
 void put_le(std::string& out, T v) {  // little-endian, whatever the host
   std::uint64_t bits = 0;
@@ -46,6 +44,7 @@ void put_le(std::string& out, T v) {  // little-endian, whatever the host
 std::string appended_block(const std::string& raw) {
   std::string out;
 #ifdef DEM2D_HAVE_ZLIB
+  constexpr std::size_t kBlockBytes = 32768;  // VTK's own writer's block size
   // compressed: [#blocks][block size][size of the last, partial block (0: full)][compressed size of each], then the blocks
   const std::size_t blocks = (raw.size() + kBlockBytes - 1) / kBlockBytes;
   std::vector<std::string> packed(blocks);
@@ -135,11 +134,11 @@ class Writer {
 VtkArray& VtkPolyData::cell_array(const std::string& name, VtkArray::Type type, int components) { return array_in(cell_data, name, type, components); }
 VtkArray& VtkPolyData::point_array(const std::string& name, VtkArray::Type type, int components) { return array_in(point_data, name, type, components); }
 
-bool vtk_compressed() {
+std::string vtk_compression() {
 #ifdef DEM2D_HAVE_ZLIB
-  return true;
+  return std::string("zlib ") + zlibVersion();
 #else
-  return false;
+  return "none";
 #endif
 }
 
@@ -147,7 +146,7 @@ std::string vtk_polydata_xml(const VtkPolyData& d, double time_s, VtkEncoding en
   Writer w(encoding);
   std::string& o = w.xml();
   o = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\"";
-  if (encoding == VtkEncoding::binary && vtk_compressed()) o += " compressor=\"vtkZLibDataCompressor\"";
+  if (encoding == VtkEncoding::binary && vtk_compression() != "none") o += " compressor=\"vtkZLibDataCompressor\"";
   char t[64];
   std::snprintf(t, sizeof t, "%.17g", time_s);
   o += ">\n<PolyData>\n<FieldData>\n<DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">\n" + std::string(t) +

@@ -4,7 +4,7 @@
 // TimeValue. Shared by the disc, force-chain and wall frames (snapshot/vtk_*.hpp).
 // Encodings: binary (the default): every array in one <AppendedData encoding="raw"> block, each a
 // UInt64 header and the little-endian values, compressed with zlib (vtkZLibDataCompressor, blocks of
-// 32 KiB) when dem2d was built with zlib (vtk_compressed()); ascii: the values as text, 17
+// 32 KiB) when dem2d was built with zlib (vtk_compression()); ascii: the values as text, 17
 // significant digits (the same numbers as binary).
 #include <cstdint>
 #include <deque>
@@ -41,6 +41,6 @@ struct VtkPolyData {
 enum class VtkEncoding { binary, ascii };
 
 std::string vtk_polydata_xml(const VtkPolyData& data, double time_s, VtkEncoding encoding);
-bool vtk_compressed();  // binary frames are zlib-compressed (dem2d built with zlib)
+std::string vtk_compression();  // "zlib <version>" when binary frames are compressed, else "none"
 
 }  // namespace dem2d

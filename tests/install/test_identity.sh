@@ -15,7 +15,8 @@ version=$(sed -n 's/^project(dem2d VERSION \([0-9.]*\).*/\1/p' "$src/CMakeLists.
 grep -qx "dem2d $version" "$tmp/v" || fail "first line is not 'dem2d $version': $(head -1 "$tmp/v")"
 grep -q "__version__ = \"$version\"" "$src/python/dem2d/__init__.py" || fail "python/dem2d/__init__.py's __version__ is not $version"
 if commit=$(git -C "$src" rev-parse HEAD 2>/dev/null); then
-  grep -q "^git commit $commit" "$tmp/v" || fail "the commit is not the source tree's HEAD $commit: $(grep '^git commit' "$tmp/v")"
+  grep -q "^git commit $commit" "$tmp/v" ||
+    fail "dem2d --version says '$(grep '^git commit' "$tmp/v")', the source tree's HEAD is $commit (a binary built before the last commit: make build)"
 fi
 grep -q "^build type [A-Za-z]" "$tmp/v" || fail "no build type"
 grep -q "^compiler [A-Za-z]* [0-9]" "$tmp/v" || fail "no compiler and version"
