@@ -19,7 +19,7 @@ rm -rf python
 
 "$dem2d" run "$src/python/tests/reader_scene.toml" --out finished --quiet || fail "the reader scene did not run"
 "$dem2d" run "$src/examples/shear_cell/scene.toml" --out killed --quiet & pid=$!
-for _ in $(seq 600); do [ "$(grep -vc '^#' killed/timeseries.csv 2>/dev/null || echo 0)" -gt 5 ] && break; sleep 0.05; done
+for _ in $(seq 600); do rows=$(grep -vc '^#' killed/timeseries.csv 2>/dev/null); [ "${rows:-0}" -gt 5 ] && break; sleep 0.05; done
 kill -KILL $pid; wait $pid 2>/dev/null
 
 version=$("$dem2d" --version | sed -n 's/^dem2d \([^ ]*\).*/\1/p')

@@ -1,8 +1,10 @@
 #include "io/vtk_polydata.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <type_traits>
 
 #ifdef DEM2D_HAVE_ZLIB
 #include <zlib.h>
@@ -35,7 +37,8 @@ VtkArray& array_in(std::deque<VtkArray>& arrays, const std::string& name, VtkArr
 
 template <class T>
 void put_le(std::string& out, T v) {  // little-endian, whatever the host
-  std::uint64_t bits = 0;
+  static_assert(sizeof(T) == 4 || sizeof(T) == 8, "32 or 64 bits");
+  std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t> bits;
   std::memcpy(&bits, &v, sizeof v);
   for (std::size_t k = 0; k < sizeof v; ++k) out.push_back(static_cast<char>((bits >> (8 * k)) & 0xFF));
 }
