@@ -101,7 +101,7 @@ class PresetAndStepStatementsTest(unittest.TestCase):
             shear = tomllib.loads((scenes / profile / "C5A_dense_cs_damage.toml").read_text())["time"]["dt_fraction"]
             prep = tomllib.loads((scenes / profile / "C5A_dense.toml").read_text())["time"]["dt_fraction"]
             text = shear_report.section_text(profile, [])
-            self.assertIn(f"step {shear:g} x the critical step (sample preparation {prep:g})", text, profile)
+            self.assertIn(f"step {shear:g} x the critical step in the shear runs ({prep:g} in the preparations)", text, profile)
 
 
 if __name__ == "__main__":
