@@ -1,6 +1,8 @@
 #include <cstdio>
 
 #include "app/commands.hpp"
+#include "clusters/reference_tables.hpp"
+#include "io/reference_data.hpp"
 #include "scene/scene.hpp"
 #include "run/run_to_folder.hpp"
 
@@ -26,9 +28,17 @@ int command_run(const std::vector<std::string>& args) {
   opt.out_dir = out;
   opt.progress = !quiet;
   opt.mode = resume ? FolderMode::resume : overwrite ? FolderMode::overwrite : FolderMode::fresh;
-  const int code = run_to_folder(scene, opt);
-  if (code == 0 && !quiet) std::fprintf(stderr, "dem2d: %ld steps done; outputs in %s\n", scene.steps, out.c_str());
-  return code;
+  return run_to_folder(scene, opt);  // its last line on stderr: the steps done
+}
+
+// The installation: the reference data folder and the tables in it, as one line (a missing or
+// unreadable one throws, exit code 1, saying where it looked).
+std::string reference_data_line() {
+  const std::string dir = reference_data_dir();
+  const std::size_t table1 = clusters::load_table1(clusters::default_table1_path()).rows.size();
+  const std::size_t lees = clusters::load_angularity_lees(clusters::default_angularity_lees_path()).size();
+  return "reference data: " + dir + " (" + reference_data_origin() + "): Table 1 " + std::to_string(table1) + " rows, Lees angularity " +
+         std::to_string(lees) + " types\n";
 }
 
 int command_check(const std::vector<std::string>& args) {
@@ -41,7 +51,10 @@ int command_check(const std::vector<std::string>& args) {
     else if (!args[k].empty() && args[k][0] != '-' && scene_path.empty()) scene_path = args[k];
     else throw UsageError("check: unexpected argument '" + args[k] + "'");
   }
-  if (scene_path.empty()) throw UsageError("check needs one SCENE.toml");
+  if (scene_path.empty() && (print_scene || !sets.empty())) throw UsageError("check: --set and --print-scene need a SCENE.toml");
+  const std::string installation = reference_data_line();  // checked first, also for --print-scene
+  if (!print_scene) std::fputs(installation.c_str(), stdout);
+  if (scene_path.empty()) return 0;
   const Scene s = load_scene(scene_path, sets);
   if (print_scene) {  // the scene as read: what a run writes as scene.toml
     std::fputs(s.record.to_toml({"The scene as dem2d read it from " + s.file + " (dem2d check --print-scene)."}).c_str(), stdout);
