@@ -12,6 +12,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(DEM2D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 add_compile_options(-Wall -Wextra -Wpedantic -Werror)
+# no fused multiply-add, whatever the target: the SIMD pair passes rely on each lane doing the scalar
+# form's roundings (solver/contact/lanes.hpp); x86-64 without -march has no FMA, so this changes no code
+add_compile_options(-ffp-contract=off)
 if(DEM2D_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

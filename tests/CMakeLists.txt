@@ -139,6 +139,9 @@ set_tests_properties(architecture.python_imports PROPERTIES LABELS "fast" TIMEOU
 # make bench-parts runs end to end (its repeated runs reuse one folder: --overwrite); timings untested.
 add_test(NAME bench.parts_runs COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench/test_bench_parts.sh $<TARGET_FILE:dem2d>)
 set_tests_properties(bench.parts_runs PROPERTIES LABELS "cli;fast" TIMEOUT 300)
+# The pair passes' two-lane and four-lane forms give the same bits on every output of the examples and golden scenes.
+add_test(NAME bench.pair_lanes_identical COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench/test_pair_lanes.sh $<TARGET_FILE:dem2d> ${PROJECT_SOURCE_DIR})
+set_tests_properties(bench.pair_lanes_identical PROPERTIES LABELS "cli" TIMEOUT 600)
 
 # The Python steps and their tests are modules of one package tree rooted at the repository
 # (python3 -m validation.shear.make_scenes, unittest discover -t the root), beside the run-folder

@@ -5,12 +5,14 @@
 
 namespace dem2d {
 
+// T: double, or Lanes (contact/lanes.hpp) for a pass that computes two contacts at once.
+template <class T = double>
 struct ContactForce {
-  double fn = 0;             // normal force magnitude, N (>= 0)
-  double ft = 0;             // tangential force on body j along t, N
-  double friction_work = 0;  // sliding work of Eq. 2, |ft| d_delta_s this step, J (>= 0)
-  double friction_dissipation = 0;  // the same slip, trapezoidal in the force (energy audit), J (>= 0)
-  double viscous_work = 0;   // energy taken by both dashpots this step, J (>= 0)
+  T fn{};             // normal force magnitude, N (>= 0)
+  T ft{};             // tangential force on body j along t, N
+  T friction_work{};  // sliding work of Eq. 2, |ft| d_delta_s this step, J (>= 0)
+  T friction_dissipation{};  // the same slip, trapezoidal in the force (energy audit), J (>= 0)
+  T viscous_work{};   // energy taken by both dashpots this step, J (>= 0)
 };
 
 // Dashpot coefficient for a damping ratio: c = 2 zeta sqrt(k m_eff).

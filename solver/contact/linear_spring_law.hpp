@@ -28,6 +28,7 @@
 #include <string_view>
 
 #include "contact/contact_force.hpp"
+#include "contact/lanes.hpp"
 #include "core/time_step.hpp"
 #include "io/toml_reader.hpp"
 
@@ -61,47 +62,53 @@ struct LinearSpringLaw {
   };
   Pass pass() const { return {dashpot_per_root_mass(zeta_n, kn), dashpot_per_root_mass(zeta_t, kt)}; }
 
-  // The hot form: one contact of sqrt(m_eff) = meff_sqrt over the step dt.
-  ContactForce force(const Pass& p, double delta, double delta_dot, double vt, double dt, double meff_sqrt, double& xi) const {
+  // The hot form: one contact of sqrt(m_eff) = meff_sqrt over the step dt (T: double, or Lanes for
+  // two contacts at once, contact/lanes.hpp).
+  template <class T>
+  ContactForce<T> force(const Pass& p, T delta, T delta_dot, T vt, double dt, T meff_sqrt, T& xi) const {
     return force_with_dashpots(delta, delta_dot, vt, dt, p.cn0 * meff_sqrt, p.ct0 * meff_sqrt, xi);
   }
   // The force at this instant (dt = 0: the history is not advanced), for output files.
-  ContactForce force_now(double delta, double delta_dot, double vt, double m_eff, double xi) const {
+  ContactForce<> force_now(double delta, double delta_dot, double vt, double m_eff, double xi) const {
     return force_with_dashpots(delta, delta_dot, vt, 0.0, dashpot(zeta_n, kn, m_eff), dashpot(zeta_t, kt, m_eff), xi);
   }
   // At Coulomb's limit (sliding), as the contacts file reports it.
-  bool sliding(const ContactForce& c) const { return c.fn > 0 && mu > 0 && std::fabs(c.ft) >= (1 - 1e-12) * mu * c.fn; }
+  bool sliding(const ContactForce<>& c) const { return c.fn > 0 && mu > 0 && std::fabs(c.ft) >= (1 - 1e-12) * mu * c.fn; }
 
   // delta: overlap (m, > 0 in contact); delta_dot: closing rate (m/s); vt: tangential relative
   // velocity of j w.r.t. i at the contact point along t (m/s); cn, ct: the dashpots (N s/m);
-  // xi: tangential history (updated).
-  ContactForce force_with_dashpots(double delta, double delta_dot, double vt, double dt, double cn, double ct, double& xi) const {
-    ContactForce f;
-    const double spring_n = kn * delta;
-    f.fn = spring_n + cn * delta_dot;
-    if (f.fn < 0.0) f.fn = 0.0;  // no tension: the dashpot never pulls
-    f.viscous_work = (f.fn - spring_n) * delta_dot * dt;
+  // xi: tangential history (updated). Both branches (sliding, sticking) are computed and one is
+  // chosen, so that two lanes can take different ones; each value is the branch's own IEEE result.
+  template <class T>
+  ContactForce<T> force_with_dashpots(T delta, T delta_dot, T vt, double dt, T cn, T ct, T& xi) const {
+    const T zero = splat<T>(0.0);
+    ContactForce<T> f;
+    const T spring_n = kn * delta;
+    const T fn = spring_n + cn * delta_dot;
+    f.fn = choose(fn < zero, zero, fn);  // no tension: the dashpot never pulls
+    const T viscous_n = (f.fn - spring_n) * delta_dot * dt;
 
-    const double spring_prev = -kt * xi;
-    xi += vt * dt;
-    const double limit = mu * f.fn;
-    const double spring_t = -kt * xi;
-    if (std::fabs(spring_t) > limit) {
-      f.ft = spring_t > 0 ? limit : -limit;
-      const double xi_reset = -f.ft / kt;
-      const double prev_along = spring_t > 0 ? spring_prev : -spring_prev;
-      const double slip = std::fabs(xi - xi_reset);
-      f.friction_work = limit * slip;
-      const double d = 0.5 * (limit + prev_along) * slip;
-      f.friction_dissipation = d > 0 ? d : 0.0;
-      xi = xi_reset;
-    } else {
-      double ft = spring_t - ct * vt;
-      if (ft > limit) ft = limit;
-      if (ft < -limit) ft = -limit;
-      f.ft = ft;
-      f.viscous_work -= (ft - spring_t) * vt * dt;
-    }
+    const T spring_prev = -kt * xi;
+    const T xi_trial = xi + vt * dt;
+    const T limit = mu * f.fn;
+    const T spring_t = -kt * xi_trial;
+    const auto slide = magnitude(spring_t) > limit;
+    // sliding: at the limit, the spring reset to it
+    const auto positive = spring_t > zero;
+    const T ft_slide = choose(positive, limit, -limit);
+    const T xi_reset = -ft_slide / kt;
+    const T prev_along = choose(positive, spring_prev, -spring_prev);
+    const T slip = magnitude(xi_trial - xi_reset);
+    const T d = 0.5 * (limit + prev_along) * slip;
+    // sticking: spring and dashpot, clipped to the limit
+    T ft = spring_t - ct * vt;
+    ft = choose(ft > limit, limit, ft);
+    ft = choose(ft < -limit, -limit, ft);
+    f.ft = choose(slide, ft_slide, ft);
+    f.friction_work = choose(slide, limit * slip, zero);
+    f.friction_dissipation = choose(slide, choose(d > zero, d, zero), zero);
+    f.viscous_work = choose(slide, viscous_n, viscous_n - (ft - spring_t) * vt * dt);
+    xi = choose(slide, xi_reset, xi_trial);
     return f;
   }
 

@@ -1,29 +1,21 @@
 // Intra-cluster bond forces (contact/bonds.hpp): linear elastic, tension allowed, no slider; rates
 // and lever arms at the shared contact point of contact/pair_kinematics.hpp. One flat pass over the
-// bonds in the order of contact/bond_slots.hpp, two bonds at a time in the SSE2 lanes every x86-64
-// CPU has: each lane performs the scalar form's IEEE operations in the same order (no fused
-// multiply-add: the build has no -march flag), so a lane's result has the bits of the scalar form,
-// which computes the odd last bond. The forces are added to both discs at once, bond by bond in slot
-// order. Measured (dem2d bench --n 2700 --repeats 3, five runs of each build, each scene's best;
-// clusters-C5A: 2500 discs, 3500 bonds): 24.4 M particle-steps/s with the former pass (one bond at a
-// time, forces stored per bond and scattered in a second loop) -> 31.6 M; plain discs 34.2 M.
-#include <emmintrin.h>
-
+// bonds in the order of contact/bond_slots.hpp, several bonds per SIMD register (contact/lanes.hpp:
+// four with AVX2 where the CPU has it, else two with SSE2; each lane performs the scalar form's IEEE
+// operations in the same order, so a lane's result has the bits of the scalar form). The forces are
+// added to both discs at once, bond by bond in slot order. Measured (dem2d bench --n 2700 --repeats
+// 3, five runs of each build, each scene's best; clusters-C5A: 2500 discs, 3500 bonds): 24.4 M
+// particle-steps/s with the former pass (one bond at a time, forces stored per bond and scattered
+// in a second loop) -> 31.6 M with two lanes; plain discs 34.2 M.
 #include <cmath>
 
+#include "contact/lanes.hpp"
 #include "contact/pair_kinematics.hpp"
 #include "sim/simulation.hpp"
 
 namespace dem2d {
 
 namespace {
-
-// two doubles (the SSE2 register __m128d without its may_alias attribute, so that it can be a template
-// argument); GCC and Clang give it +, -, *, / element-wise and with scalar operands
-typedef double Lanes __attribute__((vector_size(16)));
-
-inline double root(double x) { return std::sqrt(x); }
-inline Lanes root(Lanes x) { return _mm_sqrt_pd(x); }
 
 template <class T>
 struct BondOutcome {
@@ -55,50 +47,43 @@ inline BondOutcome<T> bond_outcome(T dx, T dy, T rvx, T rvy, T r_near, T r_far, 
   return o;
 }
 
-inline double wrap(double dx, double w, double half_w) {
-  if (dx > half_w) return dx - w;
-  if (dx < -half_w) return dx + w;
-  return dx;
-}
-inline Lanes wrap(Lanes dx, double w, double half_w) {
-  const Lanes W = _mm_set1_pd(w), H = _mm_set1_pd(half_w);
-  return dx - _mm_and_pd(_mm_cmpgt_pd(dx, H), W) + _mm_and_pd(_mm_cmplt_pd(dx, -H), W);
+// the minimum image of dx across the periodic seam
+template <class T>
+inline T wrap(T dx, double w, double half_w) {
+  return choose(dx > splat<T>(half_w), dx - w, choose(dx < splat<T>(-half_w), dx + w, dx));
 }
 
-}  // namespace
+// What the bond pass reads and writes (S, Fo: the simulation's private record types).
+template <class S, class Fo>
+struct BondPass {
+  std::size_t bonds;
+  const std::int32_t *bond, *near, *far;
+  const double *rest, *msq, *limit;
+  double *xi, *fn_out, *ft_out;
+  const S* P;
+  Fo* F;
+  double dt, w, half_w, kn, kt, cn0, ct0;
+  std::int32_t bad_i = -1, bad_j = -1;  // the blow-up rule's last bond
+  double viscous = 0;
+};
 
-template <bool Periodic, bool Audit>
-void Simulation::bond_forces() {
-  if (!bond_slots_.fits(bonds)) index_pair_masses();  // bonds edited without a rebuild
-  const std::size_t nb = bond_slots_.size();
-  const double dt = force_dt_, w = settings.periodic_width, half_w = 0.5 * w;
-  const double kn = bonds.kn, kt = bonds.kt;
-  const double cn0 = dashpot_per_root_mass(bonds.zeta_n, kn), ct0 = dashpot_per_root_mass(bonds.zeta_t, kt);
-  const std::int32_t* bond = bond_slots_.bond();
-  const std::int32_t* near = bond_slots_.near();
-  const std::int32_t* far = bond_slots_.far();
-  const double* rest = bond_slots_.rest_length();
-  const double* msq = bond_slots_.meff_sqrt();
-  const double* limit = bond_slots_.deformation_limit();
-  double* xi = bonds.xi.data();
-  double* fn_out = bonds.fn.data();
-  double* ft_out = bonds.ft.data();
-  const PackedState* P = packed_.data();
-  PackedForce* F = force_.data();
+template <class V, bool Periodic, bool Audit, class S, class Fo>
+[[gnu::always_inline]] inline void bond_pass(BondPass<S, Fo>& q) {
+  constexpr int W = lane_count<V>;
+  const S* P = q.P;
+  Fo* F = q.F;
   double viscous = 0;
   // one bond's results into the bond and onto its discs
-  auto apply = [&](std::size_t s, double delta, double fn, double ft, double fx, double fy, double tq_near, double tq_far,
-                   double visc) {
-    const std::size_t i = static_cast<std::size_t>(near[s]), j = static_cast<std::size_t>(far[s]);
-    const std::size_t k = static_cast<std::size_t>(bond[s]);
+  auto apply = [&](std::size_t s, double delta, double fn, double ft, double fx, double fy, double tq_near, double tq_far, double visc) {
+    const std::size_t i = static_cast<std::size_t>(q.near[s]), j = static_cast<std::size_t>(q.far[s]);
+    const std::size_t k = static_cast<std::size_t>(q.bond[s]);
     // blow-up: a bond stretched or compressed by more than the overlap limit (contacts' rule)
-    if (std::fabs(delta) > limit[s]) {
-      bad_i_ = static_cast<std::int32_t>(i);
-      bad_j_ = static_cast<std::int32_t>(j);
-      bad_bond_ = true;
+    if (std::fabs(delta) > q.limit[s]) {
+      q.bad_i = q.near[s];
+      q.bad_j = q.far[s];
     }
-    fn_out[k] = fn;
-    ft_out[k] = ft;
+    q.fn_out[k] = fn;
+    q.ft_out[k] = ft;
     F[i].fx -= fx;
     F[i].fy -= fy;
     F[i].tq += tq_near;
@@ -107,36 +92,68 @@ void Simulation::bond_forces() {
     F[j].tq += tq_far;
     if (Audit) viscous += visc;
   };
+  auto outcome = [&](auto dx, auto dy, auto rvx, auto rvy, auto r_near, auto r_far, auto om_near, auto om_far, auto rest, auto meff_sqrt,
+                     auto& xi) {
+    if (Periodic) dx = wrap(dx, q.w, q.half_w);
+    return bond_outcome(dx, dy, rvx, rvy, r_near, r_far, om_near, om_far, rest, meff_sqrt, xi, q.dt, q.kn, q.kt, q.cn0, q.ct0);
+  };
   std::size_t s = 0;
-  for (; s + 1 < nb; s += 2) {
-    const PackedState& a0 = P[near[s]];
-    const PackedState& b0 = P[far[s]];
-    const PackedState& a1 = P[near[s + 1]];
-    const PackedState& b1 = P[far[s + 1]];
-    Lanes dx = Lanes{b0.x, b1.x} - Lanes{a0.x, a1.x};
-    if (Periodic) dx = wrap(dx, w, half_w);
-    const Lanes dy = Lanes{b0.y, b1.y} - Lanes{a0.y, a1.y};
-    const std::size_t k0 = static_cast<std::size_t>(bond[s]), k1 = static_cast<std::size_t>(bond[s + 1]);
-    Lanes x = Lanes{xi[k0], xi[k1]};
-    const BondOutcome<Lanes> o = bond_outcome(dx, dy, Lanes{b0.vx, b1.vx} - Lanes{a0.vx, a1.vx}, Lanes{b0.vy, b1.vy} - Lanes{a0.vy, a1.vy},
-                                              Lanes{a0.r, a1.r}, Lanes{b0.r, b1.r}, Lanes{a0.om, a1.om}, Lanes{b0.om, b1.om},
-                                              _mm_loadu_pd(rest + s), _mm_loadu_pd(msq + s), x, dt, kn, kt, cn0, ct0);
-    xi[k0] = x[0];
-    xi[k1] = x[1];
-    apply(s, o.delta[0], o.fn[0], o.ft[0], o.fx[0], o.fy[0], o.tq_near[0], o.tq_far[0], o.viscous[0]);
-    apply(s + 1, o.delta[1], o.fn[1], o.ft[1], o.fx[1], o.fy[1], o.tq_near[1], o.tq_far[1], o.viscous[1]);
+  for (; s + W <= q.bonds; s += W) {
+    const S* a[W];
+    const S* b[W];
+    std::size_t k[W];
+    for (int l = 0; l < W; ++l) {
+      a[l] = &P[q.near[s + l]];
+      b[l] = &P[q.far[s + l]];
+      k[l] = static_cast<std::size_t>(q.bond[s + l]);
+    }
+    auto of = [&](const S* const* d, double S::*field) { return gather<V>([&](int l) { return d[l]->*field; }); };
+    V x = gather<V>([&](int l) { return q.xi[k[l]]; });
+    const BondOutcome<V> o = outcome(of(b, &S::x) - of(a, &S::x), of(b, &S::y) - of(a, &S::y), of(b, &S::vx) - of(a, &S::vx),
+                                     of(b, &S::vy) - of(a, &S::vy), of(a, &S::r), of(b, &S::r), of(a, &S::om), of(b, &S::om),
+                                     load<V>(q.rest + s), load<V>(q.msq + s), x);
+    for (int l = 0; l < W; ++l) {
+      q.xi[k[l]] = x[l];
+      apply(s + l, o.delta[l], o.fn[l], o.ft[l], o.fx[l], o.fy[l], o.tq_near[l], o.tq_far[l], o.viscous[l]);
+    }
   }
-  if (s < nb) {
-    const PackedState& a = P[near[s]];
-    const PackedState& b = P[far[s]];
-    double dx = b.x - a.x;
-    if (Periodic) dx = wrap(dx, w, half_w);
-    const std::size_t k = static_cast<std::size_t>(bond[s]);
-    const BondOutcome<double> o = bond_outcome(dx, b.y - a.y, b.vx - a.vx, b.vy - a.vy, a.r, b.r, a.om, b.om, rest[s], msq[s], xi[k], dt,
-                                               kn, kt, cn0, ct0);
+  for (; s < q.bonds; ++s) {  // the last bonds, one at a time
+    const S& a = P[q.near[s]];
+    const S& b = P[q.far[s]];
+    const std::size_t k = static_cast<std::size_t>(q.bond[s]);
+    const BondOutcome<double> o = outcome(b.x - a.x, b.y - a.y, b.vx - a.vx, b.vy - a.vy, a.r, b.r, a.om, b.om, q.rest[s], q.msq[s], q.xi[k]);
     apply(s, o.delta, o.fn, o.ft, o.fx, o.fy, o.tq_near, o.tq_far, o.viscous);
   }
-  ledger.viscous += viscous;
+  q.viscous = viscous;
+}
+
+template <bool Periodic, bool Audit, class Q>
+__attribute__((target("avx2"))) void bond_pass_avx2(Q& q) {
+  bond_pass<Lanes4, Periodic, Audit>(q);
+}
+template <bool Periodic, bool Audit, class Q>
+void bond_pass_sse2(Q& q) {
+  bond_pass<Lanes, Periodic, Audit>(q);
+}
+
+}  // namespace
+
+template <bool Periodic, bool Audit>
+void Simulation::bond_forces() {
+  if (!bond_slots_.fits(bonds)) index_pair_masses();  // bonds edited without a rebuild
+  const double kn = bonds.kn, kt = bonds.kt;
+  BondPass<PackedState, PackedForce> q{bond_slots_.size(), bond_slots_.bond(), bond_slots_.near(), bond_slots_.far(), bond_slots_.rest_length(),
+                                       bond_slots_.meff_sqrt(), bond_slots_.deformation_limit(), bonds.xi.data(), bonds.fn.data(), bonds.ft.data(),
+                                       packed_.data(), force_.data(), force_dt_, settings.periodic_width, 0.5 * settings.periodic_width, kn, kt,
+                                       dashpot_per_root_mass(bonds.zeta_n, kn), dashpot_per_root_mass(bonds.zeta_t, kt)};
+  if (four_lanes()) bond_pass_avx2<Periodic, Audit>(q);
+  else bond_pass_sse2<Periodic, Audit>(q);
+  if (q.bad_i >= 0) {
+    bad_i_ = q.bad_i;
+    bad_j_ = q.bad_j;
+    bad_bond_ = true;
+  }
+  ledger.viscous += q.viscous;
 }
 
 template void Simulation::bond_forces<true, true>();

@@ -70,6 +70,10 @@ void Simulation::pack_state() {
   for (std::size_t i = 0; i < n; ++i) {
     packed_[i] = {discs.x[i], discs.y[i], discs.vx[i], discs.vy[i], discs.omega[i], discs.radius[i], discs.inv_mass[i], discs.theta[i]};
     force_[i].ii = 2.0 * discs.inv_mass[i] / (discs.radius[i] * discs.radius[i]);
+    // A sliding work of -0 (a state file may give one) becomes +0, as the first force pass made it
+    // when the pair pass added every disc's sum (+0 without a slip); it adds only to discs with a
+    // contact now, and x + 0 = x for every other x (sim/disc_forces.cpp).
+    discs.sliding_work[i] += 0.0;
   }
   soa_stale_ = false;
 }
@@ -147,10 +151,12 @@ void Simulation::index_pair_masses() {
   const auto& start = nlist_.start();
   const auto& partner = nlist_.partner();
   pair_meff_sqrt_.resize(partner.size());
+  pair_owner_.resize(partner.size());
   for (std::size_t i = 0; i + 1 < start.size(); ++i)
     for (std::int32_t k = start[i]; k < start[i + 1]; ++k) {
       const std::size_t j = static_cast<std::size_t>(partner[static_cast<std::size_t>(k)]);
       pair_meff_sqrt_[static_cast<std::size_t>(k)] = 1.0 / std::sqrt(discs.inv_mass[i] + discs.inv_mass[j]);
+      pair_owner_[static_cast<std::size_t>(k)] = static_cast<std::int32_t>(i);
     }
 }
 

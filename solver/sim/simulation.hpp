@@ -144,6 +144,20 @@ class Simulation {
   BondedPairs bonded_;  // the pairs the neighbour list leaves to the bonds (by id), rebuilt with it
   std::vector<std::int32_t> bond_id_a_, bond_id_b_;  // scratch of rebuild
   std::vector<double> pair_meff_sqrt_;  // per listed pair (index_pair_masses)
+  std::vector<std::int32_t> pair_owner_;  // per listed pair: its first disc i (index_pair_masses)
+  // The touching pairs of one block of listed pairs in the disc-disc pass (sim/disc_forces.cpp):
+  // scratch kept with the simulation, so that the pass allocates nothing; room for up to three
+  // repeated entries that fill the last register.
+  struct TouchingPairs {
+    static constexpr std::size_t kBlock = 256;
+    alignas(32) double dx[kBlock + 4], dy[kBlock + 4], d2[kBlock + 4];
+    std::int32_t i[kBlock + 4], j[kBlock + 4], k[kBlock + 4];
+    void repeat(std::size_t to, std::size_t from) {
+      i[to] = i[from], j[to] = j[from], k[to] = k[from];
+      dx[to] = dx[from], dy[to] = dy[from], d2[to] = d2[from];
+    }
+  };
+  TouchingPairs touching_;
   BondSlots bond_slots_;  // the bonds in the bond pass's order (index_pair_masses)
   std::int64_t step_ = 0;
   double time_ = 0;
