@@ -115,6 +115,17 @@ add_test(NAME shear.paper_comparisons
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(shear.paper_comparisons PROPERTIES LABELS "report;fast" TIMEOUT 120)
 
+# An example built with the Python scene API (python/dem2d/scene.py): the committed scene is what its script writes.
+add_test(NAME examples.bonded_column_scene COMMAND python3 ${PROJECT_SOURCE_DIR}/examples/bonded_column/make_scene.py --check)
+set_tests_properties(examples.bonded_column_scene PROPERTIES LABELS "fast" TIMEOUT 60)
+
+# The claims' metrics (validation/claims/) and the study's interval verdicts on synthetic runs with
+# known answers, each old false verdict shown failing.
+add_test(NAME claims.metrics
+         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/claims -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(claims.metrics PROPERTIES LABELS "report;fast" TIMEOUT 120)
+
 # The reproduction study (validation/study/): scenes current, the scorecard rule, the toy campaign end to end.
 add_test(NAME study.machinery
          COMMAND ${CMAKE_COMMAND} -E env DEM2D=$<TARGET_FILE:dem2d>
@@ -142,6 +153,23 @@ set_tests_properties(bench.parts_runs PROPERTIES LABELS "cli;fast" TIMEOUT 300)
 # The pair passes' two-lane and four-lane forms give the same bits on every output of the examples and golden scenes.
 add_test(NAME bench.pair_lanes_identical COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench/test_pair_lanes.sh $<TARGET_FILE:dem2d> ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench.pair_lanes_identical PROPERTIES LABELS "cli" TIMEOUT 600)
+
+# The acceptance harness (docs/acceptance.md): dem2d through its adapter equals dem2d-validate on every
+# mirrored check; and, when Debian's lmp is installed, two cases in LAMMPS give the verdicts its mapping
+# documents (tests/acceptance/test_acceptance.py).
+add_test(NAME acceptance.dem2d_equals_validate
+         COMMAND /usr/bin/python3 -m unittest tests.acceptance.test_acceptance.Dem2dEqualsValidate
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(acceptance.dem2d_equals_validate PROPERTIES LABELS "acceptance" TIMEOUT 300
+                     ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>;DEM2D_VALIDATE=$<TARGET_FILE:dem2d-validate>;ACCEPTANCE_WORK=${CMAKE_BINARY_DIR}/acceptance_test")
+find_program(DEM2D_LMP lmp)
+if(DEM2D_LMP)
+  add_test(NAME acceptance.lammps_subset
+           COMMAND /usr/bin/python3 -m unittest tests.acceptance.test_acceptance.LammpsSubset
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(acceptance.lammps_subset PROPERTIES LABELS "acceptance" TIMEOUT 300
+                       ENVIRONMENT "LMP=${DEM2D_LMP};ACCEPTANCE_WORK=${CMAKE_BINARY_DIR}/acceptance_test")
+endif()
 
 # The Python steps and their tests are modules of one package tree rooted at the repository
 # (python3 -m validation.shear.make_scenes, unittest discover -t the root), beside the run-folder

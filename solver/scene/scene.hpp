@@ -11,6 +11,7 @@
 #include "core/disc_spec.hpp"
 #include "damage/damage_settings.hpp"
 #include "io/contacts_csv.hpp"
+#include "io/scene_record.hpp"
 #include "scene/rest_thresholds.hpp"
 #include "scene/simulation_settings.hpp"
 
@@ -63,14 +64,21 @@ struct Scene {
   int layers = 0;              // layer profiles (observe/layer_profile.hpp); 0: none
   long checkpoint_interval = 0;  // steps between checkpoints (a multiple of output_interval); 0: default
   bool contacts_output = true;  // a contacts file beside every written disc state
+  // [probes]: per-step rows of chosen discs in probes.csv (run/probes_csv.hpp); interval 0: none
+  std::vector<int> probe_discs;  // disc indices (input order = persistent ids)
+  long probe_interval = 0;       // steps
   // [stop]
   RestCriterion rest;
   // derived
   double dt_crit = 0;
   long steps = 0;
+  // the scene as read: every key with the value used, defaults and derived values explicit, the
+  // --set overrides applied, the [case] factors (a run writes it as scene.toml)
+  SceneRecord record;
 };
 
-// Reads and checks a scene file; throws InputError naming file, line, key and reason.
-Scene load_scene(const std::string& path);
+// Reads and checks a scene file, with command-line overrides "table.key=value" (dem2d run --set)
+// applied first; throws InputError naming file, line, key and reason (or the override).
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 
 }  // namespace dem2d
