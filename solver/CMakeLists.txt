@@ -32,3 +32,9 @@ add_dependencies(dem2d dem2d_build_info)
 target_include_directories(dem2d PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(dem2d PRIVATE dem2d_lib)
 install(TARGETS dem2d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The pair passes have AVX2 forms (chosen at run time, contact/lanes.hpp) whose four-lane values pass
+# between functions that are all inlined into them; GCC's note that such values would pass
+# differently between AVX and non-AVX functions does not apply.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/sim/disc_forces.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sim/bond_pass.cpp
+                            PROPERTIES COMPILE_OPTIONS -Wno-psabi)
