@@ -101,6 +101,9 @@ class Choice(unittest.TestCase):
         # nothing fully consistent: the fewest inconsistencies decide first
         two_bad = [("W0", False, ""), ("height", False, "")]
         self.assertEqual(study_choice.choose(rows, ["base", "a", "b"], {"base": bad, "a": two_bad, "b": bad})[0], "b")
+        # a partial seed ensemble is no candidate, however consistent; none complete: nothing chosen
+        self.assertEqual(study_choice.choose(rows, ["base", "a", "b"], {"base": good, "a": good, "b": good}, {"a"})[0], "b")
+        self.assertIsNone(study_choice.choose(rows, ["base", "a", "b"], {"base": good, "a": good, "b": good}, {"base", "a", "b"})[0])
 
     def test_classify(self):
         rows = self.rows({"base": ["reproduced", "differs", "inconclusive", "reproduced"],

@@ -9,8 +9,9 @@ Rows (reports/study/scorecard.csv; header HEADER):
   mean, ci_low, ci_high   the seed mean and its 95 % interval (geometric for a ratio)
   band_low, band_high, band_source   the band and the words of the paper it reads
   verdict      reproduced | differs | inconclusive | not tested (verdicts.py)
-A row whose measurement is the same runs as an earlier configuration's (a configuration that
-changes only damage factors shares the base's no-damage runs) says so in `same_runs_as` (internal,
+A row whose measurement is the same runs as an earlier configuration's (the same run folders for
+every seed it tested, or a subset of them: a configuration that changes only damage factors shares
+the base's no-damage runs) says so in `same_runs_as` (internal,
 in per_seed.csv and the page) and adds no independent evidence. Standard library only.
 """
 
@@ -34,7 +35,7 @@ def rows_of(per, order, claims):
             claim = claims[first.claim]
             tested = {s: m for s, m in values.items() if m.tested}
             sig = tuple(sorted((s, m.sources) for s, m in tested.items()))
-            same = next((c for c in order if c != config and signature.get((mid, c)) == sig), "") if sig else ""
+            same = next((c for c in order if c != config and (mid, c) in signature and set(sig) <= set(signature[(mid, c)])), "") if sig else ""
             signature[(mid, config)] = sig
             kind = claim["kind"]
             role = "invariant" if kind == "invariant" else "sub-row" if first.part else "claim"

@@ -46,6 +46,15 @@ def load(scenes, runs, load_run):
     return configurations, groups, missing
 
 
+def incomplete(scenes, runs, missing):
+    """The configurations with a shear case among `missing` (their seed ensembles are partial)."""
+    out = set()
+    for stem in missing:
+        f = factors(Path(scenes) / f"{stem}.toml", runs)
+        out.update(f["configurations"] if f else ())
+    return out
+
+
 def preparations(scenes, runs):
     """{configuration: [folder of each preparation with an output]} (the samples the configuration's
     shear runs start from, loose and dense; their final state gives the bed height)."""

@@ -11,7 +11,8 @@ The paper's stated numbers (reference_data/paper_parameters.csv, sections III an
 The size scale, Eq. 1's volume and the preparation's friction and rate are not stated: every level is
 consistent with the text.
 
-The choice: among the configurations inconsistent with the fewest stated numbers, the one that
+The choice: among the configurations whose seed ensembles are complete (every planned case ran),
+those inconsistent with the fewest stated numbers, the one that
 reproduces the most claims (scorecard.tally: one count per claim); a tie goes to the one with fewer
 claims that differ, then to the earlier one (the base first), so the profile changes only for a
 strict gain. Standard library only.
@@ -102,15 +103,20 @@ def claims_table(rows, order, chosen, claims):
     return "\n".join(lines) + "\n"
 
 
-def choose(rows, order, checks):
-    """(chosen configuration, [(configuration, tally, number of inconsistencies, checks)])."""
+def choose(rows, order, checks, incomplete=()):
+    """(chosen configuration, [(configuration, tally, number of inconsistencies, checks)]); a
+    configuration whose seed ensemble is incomplete (a planned case without outputs) is not a
+    candidate: its tally is not comparable. None when every configuration is incomplete."""
     table = []
     for c in order:
         bad = sum(not k[1] for k in checks.get(c, [("height", False, "")]))
         table.append((c, scorecard.tally(rows, c), bad, checks.get(c, [])))
-    fewest = min(t[2] for t in table)
+    candidates = [t for t in table if t[0] not in incomplete]
+    if not candidates:
+        return None, table
+    fewest = min(t[2] for t in candidates)
     best = None
-    for c, t, bad, _ in table:
+    for c, t, bad, _ in candidates:
         key = (t["reproduced"], -t["differs"])
         if bad == fewest and (best is None or key > best[1]):
             best = (c, key)

@@ -124,18 +124,18 @@ def runs_html(table, measures):
     return "\n".join(out)
 
 
-def choice_html(table, chosen, classes, configurations):
+def choice_html(table, chosen, classes, configurations, partial=()):
     out = ["<table><tr><th>configuration</th><th>factors varied</th><th>reproduced</th><th>differs</th><th>inconclusive</th><th>not tested</th>"
            "<th>inconsistent with the paper's stated numbers</th></tr>"]
     for c, t, bad, checks in table:
         varied = ", ".join(f"{k} = {configurations[c][k]}" for k in configurations[c].get("varies", [])) or "(the base)"
         why = "none" if not bad else f"{bad}: " + "; ".join(text for _, good, text in checks if not good)
-        mark = " <b>(chosen)</b>" if c == chosen else ""
+        mark = " <b>(chosen)</b>" if c == chosen else " (partial ensemble: not a candidate)" if c in partial else ""
         out.append(f"<tr><th>{html.escape(c)}{mark}</th><td>{html.escape(varied)}</td><td>{t['reproduced']}</td><td>{t['differs']}</td>"
                    f"<td>{t['inconclusive']}</td><td>{t['not tested']}</td><td>{html.escape(why)}</td></tr>")
     out.append("</table>")
     out.append("<p>Counts: one per claim of reference_data/paper_claims.csv (no sub-row, widened band or invariant). Rule "
-               "(validation/study/study_choice.py): among the configurations inconsistent with the fewest of the paper's stated "
+               "(validation/study/study_choice.py): among the configurations whose seed ensembles are complete, those inconsistent with the fewest of the paper's stated "
                "numbers, the one with the most claims reproduced, then the fewest that differ; a tie keeps the earlier (the base). "
                f"Chosen: <b>{html.escape(str(chosen))}</b>.</p>")
     names = {"every reading": "Reproduced under every reading that decides it", "hinges": "Hinges on the reading (reproduced in some configurations, differs in others)",

@@ -34,6 +34,7 @@ Exit 0 when written, 1 when the runs are missing. Standard library + gnuplot.
 
 import argparse
 import csv
+import dataclasses
 import math
 import statistics
 import sys
@@ -66,6 +67,8 @@ def evaluate(groups, claims, thresholds):
     per = {}
     for (config, seed), runs in sorted(groups.items(), key=lambda kv: (kv[0][0], kv[0][1])):
         for m in evaluate_group(runs, thresholds, claims):
+            # the run folders, not the roles: two configurations share a measurement only through the same runs
+            m = dataclasses.replace(m, sources=tuple(sorted(runs[r].name if r in runs else r for r in m.sources)))
             per.setdefault((config, m.id), {})[seed] = m
     return per
 
@@ -146,12 +149,12 @@ def bed_heights(preparations):
     return {c: [float(read_meta(f / "state_final.csv")["wall top y_m"]) for f in folders] for c, folders in preparations.items()}
 
 
-def write_choice_csv(path, table, chosen):
+def write_choice_csv(path, table, chosen, partial=()):
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["configuration", "reproduced", "differs", "inconclusive", "not_tested", "inconsistencies", "chosen", "inconsistent_with"])
+        w.writerow(["configuration", "reproduced", "differs", "inconclusive", "not_tested", "inconsistencies", "ensemble", "chosen", "inconsistent_with"])
         for c, t, bad, checks in table:
-            w.writerow([c, t["reproduced"], t["differs"], t["inconclusive"], t["not tested"], bad, "yes" if c == chosen else "no",
+            w.writerow([c, t["reproduced"], t["differs"], t["inconclusive"], t["not tested"], bad, "partial" if c in partial else "complete", "yes" if c == chosen else "no",
                         "; ".join(text for _, good, text in checks if not good)])
 
 
@@ -181,9 +184,10 @@ def main():
     stated = study_choice.stated_numbers(PAPER)
     heights = bed_heights(study_cases.preparations(scenes, runs_dir))
     checks = {c: study_choice.consistency(configurations[c], heights.get(c, []), stated) for c in order}
-    chosen, table = study_choice.choose(rows, order, checks)
+    partial = study_cases.incomplete(scenes, runs_dir, missing)
+    chosen, table = study_choice.choose(rows, order, checks, partial)
     classes = study_choice.classify(rows, order)
-    write_choice_csv(report / "choice.csv", table, chosen)
+    write_choice_csv(report / "choice.csv", table, chosen, partial)
     (report / "claims_table.md").write_text(study_choice.claims_table(rows, order, chosen, claims))
     cpu, ran, cases = provenance_table.write(scenes, runs_dir, report / "provenance.csv")
     table_of_runs = runs_table(groups, order)
@@ -193,7 +197,7 @@ def main():
     config = args.configuration if args.configuration in configurations else chosen or order[0]
     figures = study_figures.paper_figures(groups, config, report)
     study_html.write_html(report / "index.html", rows, order, claims, configurations, figures, config, missing, runs_dir,
-                          study_html.choice_html(table, chosen, classes, configurations) + study_html.mechanisms_html(mechanism_rows)
+                          study_html.choice_html(table, chosen, classes, configurations, partial) + study_html.mechanisms_html(mechanism_rows)
                           + study_html.runs_html(table_of_runs, RUN_MEASURES),
                           f"The campaign: {ran} of {cases} cases completed, {cpu / 3600:.2f} CPU-hours of dem2d processes "
                           f"(every case's provenance, with the solver's commit and binary hash: provenance.csv).",
