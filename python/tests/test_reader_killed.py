@@ -32,7 +32,9 @@ def start_run(out):
     series = out / "timeseries.csv"
     deadline = time.time() + 60
     while time.time() < deadline and proc.poll() is None:
-        if series.exists() and series.read_text().count("\n") > 12:
+        # 3 header lines ('#' provenance, '#' units, the column names), then more than 12 rows: the
+        # tests below need more than 10 complete rows whatever the kill cuts
+        if series.exists() and series.read_text().count("\n") > 3 + 12:
             return proc
         time.sleep(0.01)
     proc.kill()
