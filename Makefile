@@ -38,7 +38,7 @@ build: deps
 # the analytic and cluster cases (dem2d-validate), then the quick shear campaign through the workflow
 # and its checks (validation/shear/shear_report.py, run once: the campaign skips its own copy of the
 # report, CAMPAIGN_REPORT=no); exits non-zero when any check's verdict is "fail"
-# (scripts/report_verdict.py reads the assembled results.json)
+# or an invariant is "violated" (reports/report_verdict.py reads the assembled results.json)
 report: build
 	@mkdir -p reports/latest
 	@$(BUILD)/bin/dem2d-validate --out reports/latest $(foreach c,$(CASES),--case $(c)); status=$$?; \
@@ -49,7 +49,7 @@ report: build
 	      --w0-runs runs/w0-sweep || status=1; \
 	  fi; \
 	  python3 -m reports.make_report reports/latest || status=1; \
-	  python3 scripts/report_verdict.py reports/latest || status=1; exit $$status
+	  python3 -m reports.report_verdict reports/latest || status=1; exit $$status
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

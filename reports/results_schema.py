@@ -1,42 +1,20 @@
-"""Load and validate REPORT_DIR/results.json (written by the C++ validation runner).
+"""Load and validate a report's results.json against docs/schemas/results.schema.json (python3-jsonschema).
 
-The schema is docs/schemas/results.schema.json (summarised in make_report.py).  Validation collects every problem it
-finds (not only the first) so one run of the assembler tells the runner's author
-everything that is wrong; each message names the list, the index and the item's id.
+Every problem is collected, not only the first, so one run tells a writer everything that is wrong;
+each message names the list, the index and the item's id, e.g.
+    checks[3] (id "analytic.incline.speed"): missing key "verdict"
+JSON Schema cannot say that ids are unique within their list: that one rule is added here.
 """
 
 import json
 from pathlib import Path
 
-# The schema itself is docs/schemas/results.schema.json (JSON Schema, also checked with
-# python3-jsonschema in tests/schemas); the key lists below are read from it, so there is one schema.
+import jsonschema
+
 SCHEMA_PATH = Path(__file__).resolve().parent.parent / "docs" / "schemas" / "results.schema.json"
 SCHEMA = json.loads(SCHEMA_PATH.read_text(encoding="utf-8"))
-_DEFS = SCHEMA["$defs"]
-
-
-def _types(prop):
-    """The JSON types a schema property allows ($ref and oneOf followed)."""
-    if "$ref" in prop:
-        return _types(_DEFS[prop["$ref"].rsplit("/", 1)[-1]])
-    if "oneOf" in prop:
-        return set().union(*(_types(p) for p in prop["oneOf"]))
-    t = prop.get("type", [])
-    return {t} if isinstance(t, str) else set(t)
-
-
-# Keys every item must carry.  Values may still be null where the schema allows it
-# (see NULLABLE); "notes" on checks and all of "provenance" are optional.
-TOP_KEYS = SCHEMA["required"]
-SOLVER_KEYS = SCHEMA["properties"]["solver"]["required"]
-SECTION_KEYS = _DEFS["section"]["required"]
-CHECK_KEYS = _DEFS["check"]["required"]
-FIGURE_KEYS = _DEFS["figure"]["required"]
-
-# Keys of a check that may be null (an "info" check has no reference or tolerance).
-NULLABLE = {k for k, p in _DEFS["check"]["properties"].items() if "null" in _types(p)}
-# Keys of a check that hold values (number, string or null) rather than plain text.
-VALUE_KEYS = {k for k, p in _DEFS["check"]["properties"].items() if p == {"$ref": "#/$defs/value"}}
+VALIDATOR = jsonschema.Draft202012Validator(SCHEMA)
+UNIQUE_IDS = ("sections", "checks", "figures")
 
 
 class ResultsError(Exception):
@@ -62,18 +40,23 @@ def load_results(path):
 
 
 def validate(results):
-    """Return a list of human-readable problems (empty when results is well formed)."""
-    if not isinstance(results, dict):
-        return ["the top level must be a JSON object"]
-    problems = [f'missing top-level key "{k}"' for k in TOP_KEYS if k not in results]
-    problems += _check_solver(results.get("solver"))
-    problems += _check_list(results, "sections", SECTION_KEYS)
-    problems += _check_list(results, "checks", CHECK_KEYS)
-    problems += _check_list(results, "figures", FIGURE_KEYS)
-    problems += _check_provenance(results.get("provenance"))
-    if isinstance(results.get("checks"), list):
-        problems += _check_check_values(results["checks"])
+    """Human-readable problems, in document order (empty when results is well formed)."""
+    errors = sorted(VALIDATOR.iter_errors(results), key=lambda e: [str(p) for p in e.absolute_path])
+    problems = list(dict.fromkeys(message(results, e) for e in _leaves(errors)))
+    if isinstance(results, dict):
+        problems += duplicate_ids(results)
     return problems
+
+
+def _leaves(errors):
+    """The errors that say what is wrong: an if/then or oneOf is replaced by the errors inside it."""
+    for e in errors:
+        if e.validator in ("oneOf", "anyOf") and e.context:
+            yield e  # "not any of ...": the alternatives' own errors do not help more
+        elif e.context:
+            yield from _leaves(e.context)
+        else:
+            yield e
 
 
 def item_label(list_name, index, item):
@@ -85,87 +68,70 @@ def item_label(list_name, index, item):
     return f"{list_name}[{index}] (no id)"
 
 
-def _check_solver(solver):
-    if solver is None:
-        return []  # already reported as a missing top-level key
-    if not isinstance(solver, dict):
-        return ['"solver" must be an object']
-    return [f'solver: missing key "{k}"' for k in SOLVER_KEYS if k not in solver]
+def where(results, path):
+    """The place of an error: 'checks[3] (id "x")', 'solver.git', 'sections[0] (id "s").tables[1] (id "t")', 'the top level'."""
+    pieces, node = [], results
+    for key in path:
+        child = node[key] if _has(node, key) else None
+        if isinstance(key, int) and pieces:
+            name = pieces.pop()
+            pieces.append(("." if name.startswith(".") else "") + item_label(name.lstrip("."), key, child))
+        else:
+            pieces.append(("." if pieces else "") + str(key))
+        node = child
+    return "".join(pieces) or "the top level"
 
 
-def _check_list(results, list_name, required):
-    """Every item of results[list_name] is an object with all required keys and a
-    unique string id; text fields are strings."""
-    items = results.get(list_name)
-    if items is None:
-        return []  # already reported as a missing top-level key
-    if not isinstance(items, list):
-        return [f'"{list_name}" must be a list']
-    problems, seen = [], set()
-    for i, item in enumerate(items):
-        label = item_label(list_name, i, item)
-        if not isinstance(item, dict):
-            problems.append(f"{label}: must be an object")
-            continue
-        for key in required:
-            if key not in item:
-                problems.append(f'{label}: missing key "{key}"')
-            elif key not in VALUE_KEYS and key not in ("pass", "tolerance"):
-                problems += _check_text(label, key, item[key])
-        item_id = item.get("id")
-        if isinstance(item_id, str):
-            if item_id in seen:
-                problems.append(f'{label}: duplicate id "{item_id}"')
-            seen.add(item_id)
-    return problems
+def _has(node, key):
+    if isinstance(node, dict):
+        return key in node
+    return isinstance(node, list) and isinstance(key, int) and key < len(node)
 
 
-def _check_text(label, key, value):
-    if value is None and key in NULLABLE:
-        return []
-    if not isinstance(value, str):
-        return [f'{label}: "{key}" must be a string, got {json.dumps(value)}']
-    if key == "id" and not value.strip():
-        return [f'{label}: "id" is empty']
-    return []
+def message(results, e):
+    place = where(results, e.absolute_path)
+    if e.validator == "required":
+        key = e.message.split("'")[1]
+        if key == "invariant":
+            return f'{place}: the verdict "{e.instance.get("verdict")}" is an invariant\'s: it needs "invariant": true'
+        return f'missing top-level key "{key}"' if place == "the top level" else f'{place}: missing key "{key}"'
+    if e.validator == "const" and e.absolute_path and e.absolute_path[-1] in ("pass", "invariant"):
+        check = _node(results, list(e.absolute_path)[:-1])
+        return (f'{place}: "{e.absolute_path[-1]}" is {json.dumps(e.instance)} but "verdict" is '
+                f'"{check.get("verdict")}" (reports/vocabulary.py)')
+    if e.validator == "enum" and e.absolute_path and e.absolute_path[-1] == "verdict":
+        return f'{place}: verdict {json.dumps(e.instance)} is not in the vocabulary ({", ".join(e.validator_value)})'
+    if e.validator == "type":
+        return f"{place}: must be {_types(e.validator_value)}, got {json.dumps(e.instance)}"
+    return f"{place}: {e.message}"
 
 
-def _check_check_values(checks):
-    """Types of the value fields of checks, and pass/verdict consistency."""
+def _node(results, path):
+    for key in path:
+        results = results[key]
+    return results
+
+
+def _types(types):
+    types = [types] if isinstance(types, str) else types
+    names = {"object": "an object", "array": "a list", "string": "a string", "number": "a number", "boolean": "true or false", "null": "null"}
+    return " or ".join(names.get(t, t) for t in types)
+
+
+def duplicate_ids(results):
     problems = []
-    for i, check in enumerate(checks):
-        if not isinstance(check, dict):
-            continue
-        label = item_label("checks", i, check)
-        for key in VALUE_KEYS & check.keys():
-            if not is_value(check[key]):
-                problems.append(f'{label}: "{key}" must be a number, a string or null')
-        tol = check.get("tolerance")
-        if not (is_value(tol) or (isinstance(tol, list) and all(map(is_number, tol)))):
-            problems.append(f'{label}: "tolerance" must be a number, a list of numbers, '
-                            'a string or null')
-        passed, verdict = check.get("pass"), check.get("verdict")
-        if "pass" in check and not isinstance(passed, bool):
-            problems.append(f'{label}: "pass" must be true or false')
-        elif (verdict == "pass" and passed is False) or (verdict == "fail" and passed is True):
-            problems.append(f'{label}: "pass" is {json.dumps(passed)} '
-                            f'but "verdict" is "{verdict}"')
+    for list_name in UNIQUE_IDS:
+        items = results.get(list_name)
+        seen = set()
+        for i, item in enumerate(items if isinstance(items, list) else []):
+            item_id = item.get("id") if isinstance(item, dict) else None
+            if isinstance(item_id, str):
+                if item_id in seen:
+                    problems.append(f'{item_label(list_name, i, item)}: duplicate id "{item_id}"')
+                seen.add(item_id)
     return problems
-
-
-def _check_provenance(provenance):
-    if provenance is None:
-        return []
-    if not isinstance(provenance, list):
-        return ['"provenance" must be a list of objects']
-    return [f"provenance[{i}]: must be an object"
-            for i, row in enumerate(provenance) if not isinstance(row, dict)]
 
 
 def is_number(value):
     """True for int/float (bool is not a number here)."""
     return isinstance(value, (int, float)) and not isinstance(value, bool)
-
-
-def is_value(value):
-    return value is None or isinstance(value, str) or is_number(value)

@@ -11,20 +11,28 @@ foreach(src ${DEM2D_UNIT_TESTS})
                        ENVIRONMENT "DEM2D_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
 
-# The report assembler (Python standard library + gnuplot).
+# The report assembler (jinja2 templates, gnuplot) and the one verdict vocabulary (reports/vocabulary.py:
+# the schema's, the C++ harness's and every writer's words agree).
+# The tests of the reports, the trade study, the shear report, the claims and the study run in Debian's
+# /usr/bin/python3: its python3-jinja2, python3-jsonschema and python3-markdown (scripts/install_deps.sh).
 add_test(NAME report.make_report
-         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/report -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/report -t ${PROJECT_SOURCE_DIR} -p "test_make_report.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(report.make_report PROPERTIES LABELS "report;fast" TIMEOUT 300)
+add_test(NAME report.vocabulary
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/report -t ${PROJECT_SOURCE_DIR} -p "test_vocabulary.py"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(report.vocabulary PROPERTIES LABELS "report;fast" TIMEOUT 300
+                     ENVIRONMENT "DEM2D_VALIDATE=$<TARGET_FILE:dem2d-validate>")
 
 # the speed/accuracy study: its committed scenes are current, its presets those of the solver, its measures
 add_test(NAME trade.scenes_and_measures
-         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/trade -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/trade -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(trade.scenes_and_measures PROPERTIES LABELS "report;fast" TIMEOUT 300)
 # the trade study end to end on a toy campaign (seconds of CPU): runs, ensembles.csv, presets, figures
 add_test(NAME trade.toy_campaign
-         COMMAND python3 -m tests.trade.toy_campaign $<TARGET_FILE:dem2d>
+         COMMAND /usr/bin/python3 -m tests.trade.toy_campaign $<TARGET_FILE:dem2d>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(trade.toy_campaign PROPERTIES LABELS "report" TIMEOUT 600)
 
@@ -100,18 +108,18 @@ add_test(NAME python.vtk_frames
 set_tests_properties(python.vtk_frames PROPERTIES LABELS "python;fast" TIMEOUT 300
                      ENVIRONMENT "DEM2D=$<TARGET_FILE:dem2d>")
 
-# The report page at 1280 px in Debian's headless chromium: no horizontal overflow, the first
-# screen's order, the verdict counts (tests/report/test_report_layout.py). A missing chromium is a
-# failure (scripts/install_deps.sh installs it).
+# Every report's page at 1280 px in Debian's headless chromium (latest, paper, trade, study, acceptance):
+# no horizontal overflow, each first screen, the verdict counts (tests/report/test_report_layout.py).
+# A missing chromium is a failure (scripts/install_deps.sh installs it).
 add_test(NAME report.layout_chromium
-         COMMAND python3 -m unittest tests.report.test_report_layout
+         COMMAND /usr/bin/python3 -m unittest tests.report.test_report_layout
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(report.layout_chromium PROPERTIES LABELS "report;fast" TIMEOUT 300
-                     FAIL_REGULAR_EXPRESSION "skipped")
+                     FAIL_REGULAR_EXPRESSION "skipped" ENVIRONMENT "DEM2D_VALIDATE=$<TARGET_FILE:dem2d-validate>")
 
 # The paper's claims as honest metrics (validation/shear/paper_comparisons.py) on synthetic runs.
 add_test(NAME shear.paper_comparisons
-         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/shear -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/shear -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(shear.paper_comparisons PROPERTIES LABELS "report;fast" TIMEOUT 120)
 
@@ -122,14 +130,14 @@ set_tests_properties(examples.bonded_column_scene PROPERTIES LABELS "fast" TIMEO
 # The claims' metrics (validation/claims/) and the study's interval verdicts on synthetic runs with
 # known answers, each old false verdict shown failing.
 add_test(NAME claims.metrics
-         COMMAND python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/claims -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/claims -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(claims.metrics PROPERTIES LABELS "report;fast" TIMEOUT 120)
 
 # The reproduction study (validation/study/): scenes current, the scorecard rule, the toy campaign end to end.
 add_test(NAME study.machinery
          COMMAND ${CMAKE_COMMAND} -E env DEM2D=$<TARGET_FILE:dem2d>
-                 python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/study -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
+                 /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/study -t ${PROJECT_SOURCE_DIR} -p "test_*.py"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(study.machinery PROPERTIES LABELS "report;study" TIMEOUT 600)
 

@@ -2,7 +2,7 @@
 // beside the paper's 513 (C3), 532 (C4), 702 (C5A) of Section IV.E, read from
 // reference_data/angularity_lees.csv. The definition and our corner conventions are stated in
 // solver/clusters/angularity.hpp; the paper's ref. [3], where its values were computed, is not
-// available, so the comparison rows say "differs from the paper" when we do not reproduce them.
+// available, so the comparison rows say "reproduced" or "differs" (harness/verdict.hpp).
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -13,6 +13,7 @@
 #include "clusters/catalogue.hpp"
 #include "clusters/reference_tables.hpp"
 #include "harness/validation_case.hpp"
+#include "harness/verdict.hpp"
 #include "io/text_file.hpp"
 
 namespace dem2d::validation {
@@ -63,10 +64,10 @@ void angularity(CaseContext& c) {
     Check& k = c.relative(type + ".vs_paper", type + ": our Lees angularity (rounded outline) vs the paper's", rounded[type].value, value, 0.01, "-",
                           rs_file,
                           "the paper gives no uncertainty; 1 %: reproducing the paper's number (3 digits, 0.1 % rounding), "
-                          "which only the convention of ref. [3] would do; outside it the row says 'differs from the paper'");
+                          "which only the convention of ref. [3] would do; outside it the row says 'differs'");
     k.notes = "ref. [3], where the paper's value was computed, is not available, so its corner convention is unknown; ours is stated in "
               "solver/clusters/angularity.hpp. With the tips at the tangent lines' apexes instead: " + fixed(tangent[type].value) + ".";
-    if (!k.pass) k.verdict = "differs from the paper";
+    k.verdict = verdict::of_claim(k.pass);
   }
 
   // The paper's claim that matters: C3 < C4 < C5A (Figure 9: the most angular type breaks most).
@@ -75,15 +76,15 @@ void angularity(CaseContext& c) {
       " " + describe("C3", rounded["C3"]) + ", " + describe("C4", rounded["C4"]) + ", " + describe("C5A", rounded["C5A"]) +
       ". A corner of 120 degrees adds only (180 - 120) x / r, and the larger inscribed circle divides every term. Tangent-apex tips give "
       "C3 " + fixed(tangent["C3"].value) + ", C4 " + fixed(tangent["C4"].value) + ", C5A " + fixed(tangent["C5A"].value) + ".";
-  // a claim of the paper: where our convention does not give it, the row says so ("differs from the paper")
+  // a claim of the paper: reproduced where our convention gives it, else "differs" (harness/verdict.hpp)
   Check& c4c3 = c.bound("order.C4_minus_C3", "A(C4) - A(C3) (rounded outline): the paper has C4 more angular than C3",
                         rounded["C4"].value - rounded["C3"].value, 0.0, false, "-", rs_order, "the order only: at least 0");
   c4c3.notes = "the paper's C4 - C3 is 532 - 513 = 19, 4 % of either value." + why;
-  if (!c4c3.pass) c4c3.verdict = "differs from the paper";
+  c4c3.verdict = verdict::of_claim(c4c3.pass);
   Check& c5c4 = c.bound("order.C5A_minus_C4", "A(C5A) - A(C4) (rounded outline): the paper has C5A more angular than C4",
                         rounded["C5A"].value - rounded["C4"].value, 0.0, false, "-", rs_order, "the order only: at least 0");
   c5c4.notes = "the paper's C5A - C4 is 702 - 532 = 170." + why;
-  if (!c5c4.pass) c5c4.verdict = "differs from the paper";
+  c5c4.verdict = verdict::of_claim(c5c4.pass);
   c.info("order.C4_minus_C3.tangent_polygon", "A(C4) - A(C3) with tangent-apex tips (second convention)", tangent["C4"].value - tangent["C3"].value, "-", "");
   c.info("order.C5A_minus_C4.tangent_polygon", "A(C5A) - A(C4) with tangent-apex tips (second convention)", tangent["C5A"].value - tangent["C4"].value, "-", "");
 

@@ -1,7 +1,10 @@
 // dem2d-validate: runs validation cases and writes OUT/results.json (schema: docs/schemas/results.schema.json)
 // and OUT/data/<case>/ for the figures.
 //   dem2d-validate [--out DIR] [--case PREFIX ...] [--list]
-// Exit code 0 if every check passed (or differs from the paper), 1 if any failed, 2 on bad arguments.
+// Exit code 0 if no check failed (a claim of the paper that "differs" is a finding, not a failure), 1 if
+// any failed, 2 on bad arguments. Console: one line per case with its verdict counts, then one line per
+// check that fails or differs, led by its verdict (the words of harness/verdict.hpp), then the totals.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -12,6 +15,7 @@
 
 #include "harness/validation_case.hpp"
 #include "harness/validation_sections.hpp"
+#include "harness/verdict.hpp"
 #include "io/json.hpp"
 #include "io/text_file.hpp"
 
@@ -87,14 +91,14 @@ int main(int argc, char** argv) {
     }
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     timings.emplace_back(c.id, secs);
-    int fails = 0;
-    // "differs from the paper" is a finding about the model (reported, never hidden), not a failure
-    for (const auto& k : ctx.checks) fails += !k.pass && k.verdict != "differs from the paper";
-    std::printf("%-40s %3zu checks, %d failed  (%.1f s)\n", c.id.c_str(), ctx.checks.size(), fails, secs);
+    std::vector<std::string> verdicts;
+    for (const auto& k : ctx.checks) verdicts.push_back(k.verdict);
+    const long fails = std::count(verdicts.begin(), verdicts.end(), verdict::fail);
+    std::printf("%-40s %s  (%.1f s)\n", c.id.c_str(), verdict::counts_text(verdicts).c_str(), secs);
     for (const auto& k : ctx.checks)
-      if (!k.pass)
-        std::printf("   FAIL %s: measured %.6g, reference %.6g, tolerance %.3g (%s) %s\n", k.id.c_str(), k.measured, k.reference,
-                    k.tolerance, k.tolerance_mode.c_str(), k.notes.c_str());
+      if (k.verdict == verdict::fail || k.verdict == verdict::differs)
+        std::printf("   %s %s: measured %.6g, reference %.6g, tolerance %.3g (%s) %s\n", k.verdict.c_str(), k.id.c_str(), k.measured,
+                    k.reference, k.tolerance, k.tolerance_mode.c_str(), k.notes.c_str());
     all_pass = all_pass && fails == 0;
     checks.insert(checks.end(), ctx.checks.begin(), ctx.checks.end());
     figures.insert(figures.end(), ctx.figures.begin(), ctx.figures.end());
@@ -126,6 +130,10 @@ int main(int argc, char** argv) {
   j.end_array();
   j.end_object();
   write_file_atomic(out + "/results.json", j.str());
-  std::printf("%zu checks, %s; results in %s/results.json\n", checks.size(), all_pass ? "all pass" : "SOME FAILED", out.c_str());
+  std::vector<std::string> all;
+  for (const auto& c : checks) all.push_back(c.verdict);
+  const long failed = std::count(all.begin(), all.end(), verdict::fail);
+  const std::string outcome = failed ? std::to_string(failed) + " failed" : "none failed";
+  std::printf("%s; %s; results in %s/results.json\n", verdict::counts_text(all).c_str(), outcome.c_str(), out.c_str());
   return all_pass ? 0 : 1;
 }

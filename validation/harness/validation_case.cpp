@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "harness/verdict.hpp"
 #include "io/text_file.hpp"
 #include "scene/scene_checks.hpp"
 
@@ -18,7 +19,7 @@ Check& CaseContext::add(Check c) {
   c.section = section_;
   if (c.kind.empty()) c.kind = kind;
   c.id = case_id_ + "." + c.id;
-  if (c.verdict.empty()) c.verdict = c.pass ? "pass" : "fail";
+  if (c.verdict.empty()) c.verdict = verdict::of_check(c.pass);
   checks.push_back(std::move(c));
   return checks.back();
 }
@@ -61,7 +62,7 @@ Check& CaseContext::info(const std::string& id, const std::string& title, double
   c.tolerance_mode = "info";
   c.error = NAN;
   c.pass = true;
-  c.verdict = "info";
+  c.verdict = verdict::info;
   c.reference_source = "-"; c.tolerance_source = "-"; c.notes = notes;
   return add(c);
 }

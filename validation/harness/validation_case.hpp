@@ -15,7 +15,7 @@ struct Check {
   double measured = 0, reference = 0, tolerance = 0, error = 0;
   std::string tolerance_mode;  // relative | absolute | at_most | at_least | info
   bool pass = false;
-  std::string verdict;         // pass | fail | info
+  std::string verdict;         // pass | fail | info, or reproduced | differs (harness/verdict.hpp)
   std::string reference_source, tolerance_source, notes;
 };
 

@@ -14,7 +14,7 @@ from validation.shear.shear_metrics import read_csv, read_meta, sample_geometry,
 
 ISSUE = "issue 'interface shear test'"
 # Checks of properties that hold by construction (a fixed boundary, a partition, glued discs): marked
-# "invariant" in results.json, counted apart from the comparisons in the report.
+# "invariant" in results.json (holds | violated: Checks.invariant), counted apart from the comparisons in the report.
 INVARIANTS = {"top_fixed", "layers_partition", "glued_exact"}
 
 
@@ -44,8 +44,8 @@ def check_preparation(ck, runs, profile):
                 c = ck.relative(name, "height", f"{name}: height of the consolidated sample", height, target, 0.15, "m",
                                 f"paper section IV: about 15 mm after consolidation (500 grains in 15 mm; here scaled to {p['grains']} grains in {p['width_m'] * 1e3:g} mm)",
                                 f"{ISSUE} check 1: within 15 %", notes=f"solid fraction {phi[state]:.3f}")
-                if not c["pass"]:  # the paper's height, not a defect: 2D discs pack denser than docs/design.md section 5's estimate
-                    c["verdict"] = "differs from the paper"
+                ck.paper(c)  # the paper's height: reproduced or differs, not a defect of the code
+                if not c["pass"]:  # 2D discs pack denser than docs/design.md section 5's estimate
                     c["notes"] += ("; the 15 mm of the paper would need a solid fraction near 0.63, but clusters of discs in 2D "
                                    "consolidate to 0.70-0.76 here (docs/design.md section 5 item 2 estimated 0.63 for size scale 2)")
             elif state == "loose":

@@ -93,9 +93,9 @@ def main():
     results_path = report / "results.json"
     if not results_path.exists():  # a report of this campaign alone (make paper-report)
         report_checks.new_results(results_path, f"dem2d shear campaign report: {args.profile}", args.profile)
-    for c in ck.checks:  # properties that hold by construction: counted apart from the comparisons
+    for c in ck.checks:  # properties that hold by construction: holds | violated, counted apart from the comparisons
         if c["id"].rsplit(".", 1)[-1] in shear_checks.INVARIANTS:
-            c["invariant"] = True
+            ck.invariant(c)
     failed = ck.merge_into(results_path, "Interface shear test (paper section IV)", section_text(args.profile, runs))
     failed += paper.merge_into(results_path, "The paper's claims", PAPER_TEXT)
     failed += regression.merge_into(results_path, "Golden regression of the shear campaign", golden.__doc__.split("Standard library")[0].strip())
