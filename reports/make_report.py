@@ -6,12 +6,14 @@ Usage (from the repository root, or anywhere with it on PYTHONPATH: docs/archite
 
 Reads REPORT_DIR/results.json (written by the C++ validation runner; schema below,
 validated by results_schema.py), renders every figure with gnuplot into
-REPORT_DIR/figures/, and writes REPORT_DIR/index.html (self-contained page, inline
-CSS, no external resources) and REPORT_DIR/report.md (same content, GitHub Markdown).
+REPORT_DIR/figures/, and writes REPORT_DIR/index.html (self-contained page, the one
+stylesheet inlined, no external resources) and REPORT_DIR/report.md (same content, GitHub
+Markdown), both from the jinja2 templates reports/templates/report.html.j2 and report.md.j2
+(reports/render.py). Verdicts: the one vocabulary of reports/vocabulary.py.
 
 Exit status: 0 when the report was written -- also when checks FAIL, the report shows
 the failures; 1 when results.json is missing or malformed, or a figure cannot be drawn.
-Python 3 standard library only.
+Python 3 with Debian's python3-jinja2 and python3-jsonschema.
 
 Gnuplot convention (also in reports/figures/README.md)
 -------------------------------------------------------
@@ -31,10 +33,12 @@ For each entry of "figures" the assembler runs, with cwd = REPORT_DIR:
 
 results.json schema (docs/schemas/results.schema.json), in short (every key required unless marked optional):
     title, generated_utc, profile, solver{version, git, build},
-    sections[{id, title, text}]                 text: blank line = new paragraph
+    first_screen (optional) ["claims" | "<section id>.<table id>", ...]   default ["claims"]
+    sections[{id, title, text, tables (optional)}]   text: blank line = new paragraph, "- " lines = a list;
+                                                tables[{id, title, columns, rows, notes (optional)}]
     checks[{id, section, case, kind, title, measured, reference, unit, tolerance,
             tolerance_mode, error, pass, verdict, reference_source, tolerance_source,
-            notes (optional)}]
+            notes (optional), invariant (optional)}]     verdict: reports/vocabulary.py
     figures[{id, section, case, title, caption, script, data}]
     provenance (optional) [flat objects, shown as one table]
 """
@@ -46,17 +50,12 @@ import subprocess
 import sys
 from pathlib import Path
 
-from reports import report_html, report_markdown, study_claims
+from reports import render, study_claims, vocabulary
 from reports.results_schema import ResultsError, is_number, load_results
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 PREAMBLE = REPO_ROOT / "reports" / "figures" / "preamble.gp"
 GNUPLOT_TIMEOUT_S = 120
-
-# verdict -> CSS colour class (the Markdown writer uses the same keys for its badges).
-VERDICT_CLASS = {"pass": "pass", "fail": "fail", "differs from the paper": "differ", "info": "info",
-                 "reproduced": "pass", "differs": "differ", "not tested": "info", "inconclusive": "info",
-                 "holds": "pass", "violated": "fail"}  # the study's claim verdicts (validation/study/verdicts.py)
 
 
 class ReportError(Exception):
@@ -173,9 +172,16 @@ def format_tolerance(check):
 
 # ---------------------------------------------------------------- view model
 
+# (header, row key, cell class) of the first screen's table of checks and of the per-section tables
+SUMMARY_COLUMNS = [("id", "id", "id"), ("kind", "kind", ""), ("title", "title", ""), ("measured", "measured", "num"),
+                   ("reference", "reference", "num"), ("unit", "unit", ""), ("tolerance", "tolerance", "num"),
+                   ("error", "error", "num"), ("verdict", "verdict", "verdict")]
+SECTION_COLUMNS = SUMMARY_COLUMNS + [("reference source", "reference_source", ""), ("tolerance source", "tolerance_source", ""),
+                                     ("notes", "notes", "")]
+
+
 def check_row(check):
-    """One check as display strings (both writers render these unchanged, escaped)."""
-    verdict = str(check["verdict"])
+    """One check as display strings (the templates escape them)."""
     return {
         "id": check["id"], "anchor": "check-" + file_safe(check["id"]),
         "section_anchor": "sec-" + file_safe(check["section"]),
@@ -184,7 +190,7 @@ def check_row(check):
         "reference": format_value(check["reference"]),
         "unit": check["unit"] or "", "tolerance": format_tolerance(check),
         "error": format_value(check["error"]),
-        "verdict": verdict, "verdict_class": VERDICT_CLASS.get(verdict, "other"),
+        "verdict": str(check["verdict"]),
         "reference_source": check["reference_source"] or "",
         "tolerance_source": check["tolerance_source"] or "",
         "notes": check.get("notes") or "",
@@ -201,25 +207,75 @@ def section_ids(results):
     return ids
 
 
-def summary(rows):
-    counts = {c: sum(r["verdict_class"] == c for r in rows) for c in VERDICT_CLASS.values()}
-    counts["other"] = sum(r["verdict_class"] == "other" for r in rows)
-    text = (f"{len(rows)} checks: {counts['pass']} pass, {counts['fail']} fail, "
-            f"{counts['differ']} differ from the paper, {counts['info']} info")
-    if counts["other"]:
-        text += f", {counts['other']} with another verdict"
-    invariants = sum(r["invariant"] for r in rows)
-    if invariants:
-        text += f" ({invariants} of them invariants, counted apart in the table below)"
-    return counts, text
+def paragraphs(text):
+    """A section's text as blocks: blank lines part them; in a block, the lines that start with "- " are
+    a list under the block's first lines."""
+    blocks = []
+    for block in re.split(r"\n\s*\n", text or ""):
+        lead, items = [], []
+        for line in block.splitlines():
+            if line.startswith("- "):
+                items.append(line[2:].strip())
+            elif items and line.strip():
+                items[-1] += " " + line.strip()  # an item's continuation
+            elif line.strip():
+                lead.append(line.strip())
+        if lead or items:
+            blocks.append({"text": " ".join(lead), "items": items})
+    return blocks
 
 
-def verdict_counts(rows):
-    """Per verdict class, the comparisons and the invariants (checks marked "invariant": true:
-    properties that hold by construction, such as conservation or bit-identity) apart."""
-    classes = list(VERDICT_CLASS.values()) + ["other"]
-    return {"comparisons": {c: sum(r["verdict_class"] == c and not r["invariant"] for r in rows) for c in classes},
-            "invariants": {c: sum(r["verdict_class"] == c and r["invariant"] for r in rows) for c in classes}}
+def table_view(sid, table):
+    """A section's table with its cells as display strings."""
+    return {"id": table["id"], "anchor": "table-" + file_safe(f"{sid}.{table['id']}"), "title": table["title"],
+            "columns": table["columns"], "rows": [[format_value(v) for v in row] for row in table["rows"]],
+            "notes": table.get("notes", "")}
+
+
+def first_screen(results, sections):
+    """What the page opens with: results.json's first_screen (default: the paper's claims)."""
+    tables = {f"{s['id']}.{t['id']}": (s, t) for s in sections for t in s["tables"]}
+    items = []
+    for name in results.get("first_screen", ["claims"]):
+        if name == "claims":
+            items.append({"kind": "claims", "claims": claims_view(study_claims.load())})
+        elif name in tables:
+            s, t = tables[name]
+            items.append({"kind": "table", "anchor": "first-" + t["anchor"], "table": t, "section_anchor": s["anchor"],
+                          "section_title": s["title"]})
+        else:
+            raise ReportError(f'first_screen names "{name}", which is neither "claims" nor a table of a section')
+    return items
+
+
+def claims_view(claims):
+    """The study's claims (reports/study_claims.py) as the claims table's display rows, or None."""
+    if not claims:
+        return None
+    rows = [dict(r, interval=study_claims.interval_text(r)) for r in claims["rows"]]
+    return {"configuration": claims["configuration"], "rows": rows}
+
+
+def families(verdicts):
+    """[(family, [its words that occur])]: the columns of the counts table (only what the report has)."""
+    found = vocabulary.counts(verdicts)
+    out = [(name, [w for w in words if w in found]) for name, words in vocabulary.FAMILIES]
+    return [(name, words) for name, words in out if words] or [("checks", ["pass", "fail"])]
+
+
+def attention_title(verdicts):
+    """'Checks that fail', naming the invariants and the claims of the paper only where the report has them."""
+    found = {vocabulary.family(v) for v in verdicts}
+    return ("Checks that fail" + (", invariants violated" if "invariants" in found else "")
+            + (", claims that differ from the paper" if "claims of the paper" in found else ""))
+
+
+def banner(rows):
+    """The first line a reader sees after the first screen: did any check fail (fail or violated)?"""
+    failing = sum(r["verdict"] in vocabulary.FAILURES for r in rows)
+    if failing:
+        return {"tone": "bad", "text": f"FAIL: {render.plural(failing, 'check')} of {len(rows)} failed"}
+    return {"tone": "good", "text": f"PASS: no check failed ({render.plural(len(rows), 'check')})"}
 
 
 def provenance_table(provenance):
@@ -236,34 +292,37 @@ def provenance_table(provenance):
 
 
 def build_view(results, figure_files):
-    """Everything the writers need, in display order, as plain (unescaped) strings."""
+    """Everything the templates need, in display order, as plain (unescaped) strings."""
     rows = [check_row(c) for c in results["checks"]]
     listed = {s["id"]: s for s in results["sections"]}
     sections = []
     for sid in section_ids(results):
-        text = listed.get(sid, {}).get("text") or ""
+        mine = [r for r, c in zip(rows, results["checks"]) if c["section"] == sid]
         sections.append({
             "id": sid, "anchor": "sec-" + file_safe(sid),
             "title": listed.get(sid, {}).get("title") or sid,
-            "paragraphs": [p.strip() for p in re.split(r"\n\s*\n", text) if p.strip()],
-            "checks": [r for r, c in zip(rows, results["checks"]) if c["section"] == sid],
+            "paragraphs": paragraphs(listed.get(sid, {}).get("text")),
+            "tables": [table_view(sid, t) for t in listed.get(sid, {}).get("tables", [])],
+            "checks": mine, "counts": vocabulary.counts(r["verdict"] for r in mine),
+            "invariants": sum(r["invariant"] for r in mine),
             "figures": [{"id": f["id"], "anchor": "fig-" + file_safe(f["id"]),
                          "title": f["title"], "caption": f["caption"], "case": f["case"],
                          "src": figure_files[f["id"]]}
                         for f in results["figures"] if f["section"] == sid],
         })
-    for sec in sections:
-        sec["counts"] = verdict_counts(sec["checks"])
-    counts, text = summary(rows)
+    verdicts = [r["verdict"] for r in rows]
     solver = results["solver"]
     return {
         "title": results["title"], "generated_utc": results["generated_utc"],
         "solver": f'{solver["version"]} (git {solver["git"]}, {solver["build"]} build)',
-        "profile": results["profile"], "counts": counts, "summary": text,
-        "checks": rows, "sections": sections, "totals": verdict_counts(rows),
-        "attention": [r for r in rows if r["verdict_class"] in ("fail", "differ", "other")],
+        "profile": results["profile"], "banner": banner(rows), "summary": vocabulary.counts_text(verdicts),
+        "checks": rows, "sections": sections, "totals": vocabulary.counts(verdicts), "families": families(verdicts),
+        "legend": render.legend(verdicts), "figure_count": sum(len(s["figures"]) for s in sections),
+        "attention": [r for r in rows if r["verdict"] in vocabulary.ATTENTION or r["verdict"] not in vocabulary.VERDICTS],
+        "attention_title": attention_title(verdicts),
         "provenance": provenance_table(results.get("provenance")),
-        "claims": study_claims.load(),   # the study's verdicts: the first screen of every report
+        "first_screen": first_screen(results, sections),
+        "summary_columns": SUMMARY_COLUMNS, "section_columns": SECTION_COLUMNS,
     }
 
 
@@ -283,9 +342,9 @@ def make_report(report_dir):
         (report_dir / old).unlink(missing_ok=True)
     results = load_results(report_dir / "results.json")
     view = build_view(results, render_figures(results, report_dir))
-    write_text(report_dir / "report.md", report_markdown.render(view))
+    write_text(report_dir / "report.md", render.markdown("report.md.j2", **view))
     index = report_dir / "index.html"
-    write_text(index, report_html.render(view))
+    write_text(index, render.html("report.html.j2", **view))
     return index
 
 

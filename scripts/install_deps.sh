@@ -4,7 +4,7 @@
 #   install_deps.sh --cluster   also slurm-wlm and munge, for make test-cluster
 set -euo pipefail
 pkgs=(build-essential cmake git libeigen3-dev libgsl-dev libboost-test-dev libtoml11-dev gnuplot-nox fonts-dejavu-core valgrind clang libclang-rt-14-dev snakemake
-      python3-numpy python3-jsonschema python3-vtk9 chromium lammps ccache)
+      python3-numpy python3-jsonschema python3-jinja2 python3-markdown python3-vtk9 chromium lammps ccache)
 [ "${1:-}" = --cluster ] && pkgs+=(slurm-wlm munge)
 missing=()
 for p in "${pkgs[@]}"; do

@@ -1,6 +1,8 @@
 """Renders an HTML page in Debian's headless chromium at a given window width and reports its
-layout: the page's scroll width, and every table wider than the box that holds it (the
-tolerance and verdict columns would be off screen). Used by test_report_layout.py."""
+layout: the page's scroll width, every table wider than the box that holds it (the tolerance and
+verdict columns would be off screen), and the first screen: each heading of class "first" (what a
+report opens with, reports/templates) with the top of its heading and of the table after it, in px
+from the top of the page. Used by test_report_layout.py; screenshot() takes a PNG of a page or image."""
 
 import json
 import re
@@ -23,11 +25,24 @@ window.addEventListener('load', function () {
       wide.push({first_cell: (t.querySelector('td') || t).textContent.slice(0, 60), width: box.scrollWidth,
                  box: box.clientWidth, right: right});
   });
+  var first = [];
+  document.querySelectorAll('h2.first').forEach(function (h) {
+    var t = h.nextElementSibling;
+    while (t && !t.querySelector('table') && t.tagName !== 'TABLE') t = t.nextElementSibling;
+    var table = t ? (t.tagName === 'TABLE' ? t : t.querySelector('table')) : null;
+    var row = table ? table.querySelector('tbody tr') : null;
+    first.push({id: h.id, top: h.getBoundingClientRect().top + window.scrollY,
+                table_top: table ? table.getBoundingClientRect().top + window.scrollY : null,
+                first_row_bottom: row ? row.getBoundingClientRect().bottom + window.scrollY : null,
+                rows: table ? table.querySelectorAll('tbody tr').length : 0});
+  });
+  var body_first = document.body.firstElementChild;
   var out = document.createElement('pre');
   out.id = 'layout-probe';
   out.textContent = JSON.stringify({scroll_width: doc.scrollWidth, client_width: doc.clientWidth,
                                     inner_width: window.innerWidth, tables: document.querySelectorAll('table').length,
-                                    wide_tables: wide});
+                                    wide_tables: wide, first_screen: first,
+                                    first_element: body_first ? body_first.tagName + '#' + body_first.id : ''});
   document.body.appendChild(out);
 });
 </script>"""
@@ -54,3 +69,14 @@ def measure(html_path, width=1280, height=900, open_details=False):
     if not m:
         raise RuntimeError(f"chromium printed no layout (exit {run.returncode}): {run.stderr[-2000:]}")
     return json.loads(m.group(1).replace("&quot;", '"').replace("&lt;", "<").replace("&gt;", ">").replace("&amp;", "&"))
+
+
+def screenshot(path, png, width=1280, height=900):
+    """A PNG of the page or image at `path` (a file), as headless chromium shows it at width x height."""
+    with tempfile.TemporaryDirectory(prefix="dem2d_chromium_") as tmp:
+        run = subprocess.run([chromium(), *CHROMIUM_FLAGS, f"--user-data-dir={tmp}", f"--window-size={width},{height}",
+                              "--hide-scrollbars", f"--screenshot={Path(png).resolve()}", Path(path).resolve().as_uri()],
+                             capture_output=True, text=True, timeout=120)
+    if not Path(png).is_file():
+        raise RuntimeError(f"chromium wrote no screenshot (exit {run.returncode}): {run.stderr[-2000:]}")
+    return Path(png)

@@ -2,7 +2,7 @@
 
 Run from the repo root:
     python3 -m unittest discover -s tests/report -t . -p 'test_*.py'
-Needs python3 (standard library) and gnuplot (Debian: gnuplot-nox) on PATH.
+Needs python3 with Debian's python3-jinja2 and python3-jsonschema, and gnuplot (Debian: gnuplot-nox) on PATH.
 """
 
 import json
@@ -51,15 +51,16 @@ class ExampleReportTest(unittest.TestCase):
                          str((self.dir / "index.html").resolve()))
 
     def html(self):
-        return (self.dir / "index.html").read_text(encoding="utf-8")
+        """The page, without the <wbr> marks that let ids wrap after '_' and '.'."""
+        return (self.dir / "index.html").read_text(encoding="utf-8").replace("<wbr>", "")
 
     def test_the_page_leads_with_the_claims_then_the_checks_verdict(self):
         # issue 27 item 8: the first screen is the paper's claims as the study decides them, then the checks' counts
         body = self.html().split("<body>", 1)[1].lstrip()
-        self.assertTrue(body.startswith('<h2 id="claims">The paper'), body[:120])
+        self.assertTrue(body.startswith('<h2 id="claims" class="first">The paper'), body[:120])
         failing = sum(c["verdict"] == "fail" for c in self.results["checks"])
         banner = body[body.index('<p class="banner'):]
-        self.assertTrue(banner.startswith('<p class="banner fail">FAIL: '), banner[:120])
+        self.assertTrue(banner.startswith('<p class="banner v-bad">FAIL: '), banner[:120])
         self.assertIn(f"FAIL: {failing} check" if failing == 1 else f"FAIL: {failing} checks", banner.splitlines()[0])
 
     def test_index_html_contains_every_check_id(self):
@@ -68,9 +69,15 @@ class ExampleReportTest(unittest.TestCase):
             self.assertIn(check["id"], html)
 
     def test_fail_verdict_is_marked_as_fail(self):
-        self.assertIn('<td class="verdict fail">fail</td>', self.html())
-        self.assertIn('<td class="verdict pass">pass</td>', self.html())
-        self.assertIn("2 checks: 1 pass, 1 fail, 0 differ from the paper, 0 info", self.html())
+        self.assertIn('<td class="verdict v-bad">fail</td>', self.html())
+        self.assertIn('<td class="verdict v-good">pass</td>', self.html())
+        self.assertIn('<p class="summary">2 checks: 1 pass, 1 fail</p>', self.html())   # only the words that occur
+        self.assertNotIn("differ", self.html().split("<body>", 1)[1])   # no claim of the paper here: no word of them
+
+    def test_one_stylesheet_inlined(self):
+        css = (REPO_ROOT / "reports" / "templates" / "report.css").read_text(encoding="utf-8")
+        self.assertIn(css, self.html())
+        self.assertNotIn("<link", self.html())
 
     def test_text_is_escaped(self):
         html = self.html()
@@ -90,6 +97,35 @@ class ExampleReportTest(unittest.TestCase):
             self.assertIn(check["id"], md)
         self.assertIn("![Damped oscillation](figures/example-damped-xy.png)", md)
         self.assertIn("**fail**", md)
+        self.assertIn("\n\nIt has two checks", md)   # a paragraph of its own
+        self.assertIn("a &lt; b &amp; c \\| d.", md)   # escaped, and the pipe does not split the cell
+
+
+class FirstScreenTest(unittest.TestCase):
+    """What results.json's first_screen names opens the page: a section's table (the trade report's presets)."""
+
+    def test_a_section_table_first_and_lists_in_the_text(self):
+        results = json.loads((EXAMPLE / "results.json").read_text(encoding="utf-8"))
+        results["first_screen"] = ["example.presets"]
+        results["sections"][0]["tables"] = [{"id": "presets", "title": "Step presets", "columns": ["preset", "dt / dt_crit"],
+                                             "rows": [["fast", 0.2], ["balanced", 0.1]], "notes": "0.3 is not free"}]
+        results["sections"][0]["text"] = "Lead line:\n- first item\n  continued\n- second item"
+        view = make_report.build_view(results, {f["id"]: "x.png" for f in results["figures"]})
+        html = make_report.render.html("report.html.j2", **view)
+        body = html.split("<body>", 1)[1].lstrip()
+        self.assertTrue(body.startswith('<h2 id="first-table-example-presets" class="first">Step presets</h2>'), body[:120])
+        self.assertIn("<td>fast</td><td>0.2</td>", body)
+        self.assertTrue("<p>Lead line:</p><ul>\n<li>first item continued</li>\n<li>second item</li>" in html)
+        self.assertNotIn("The paper's claims", html)
+        md = make_report.render.markdown("report.md.j2", **view)
+        self.assertTrue(md.startswith('<a id="first-table-example-presets"></a>\n\n## Step presets'), md[:120])
+        self.assertIn("- first item continued\n- second item", md)
+
+    def test_an_unknown_first_screen_is_an_error(self):
+        results = json.loads((EXAMPLE / "results.json").read_text(encoding="utf-8"))
+        results["first_screen"] = ["example.nothing"]
+        with self.assertRaises(make_report.ReportError):
+            make_report.build_view(results, {f["id"]: "x.png" for f in results["figures"]})
 
 
 class MalformedResultsTest(unittest.TestCase):

@@ -17,6 +17,7 @@ from validation.study import study_choice, verdicts
 
 
 CLAIMS = load_claims()
+ROOT = Path(__file__).resolve().parents[2]
 
 
 class Scenes(unittest.TestCase):
@@ -149,9 +150,11 @@ class ToyCampaign(unittest.TestCase):
             self.assertEqual(by[("W0_match", "base")][9], "not tested")
             self.assertIn(by[("breakage_monotone", "base")][9], ("holds", "not tested"))
             page = (report / "index.html").read_text()
-            self.assertLess(page.index("<h2>The answer"), page.index("<table>"))       # the claims table first
-            self.assertLess(page.index("<table>"), page.index("<h2>Scorecard"))
-            self.assertLess(page.index("<h2>Scorecard"), page.index("The paper's figures"))
+            body = page.split("<body>", 1)[1].lstrip()
+            self.assertTrue(body.startswith('<h2 id="claims" class="first">The answer'), body[:120])   # the claims table first
+            self.assertLess(body.index('<table class="claims">'), body.index('<h2 id="scorecard">Scorecard'))
+            self.assertLess(body.index('<h2 id="scorecard">Scorecard'), body.index("The paper's figures"))
+            self.assertIn((ROOT / "reports" / "templates" / "report.css").read_text(), page)   # the one stylesheet
             self.assertIn("What each factor does", page)
             self.assertIn("The choice of the paper profile", page)
             with open(report / "choice.csv") as f:
