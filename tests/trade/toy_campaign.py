@@ -1,16 +1,16 @@
 #!/usr/bin/env python3
 """End-to-end test of the trade study on a tiny campaign (make_trade_scenes.TOY: 3 seeds, 8 and 16
 grains, two velocities, 0.05 mm of shear, seconds of CPU): the scenes are written, every case runs through the
-workflow's run_case.py (so each has its provenance.json), trade_report.py takes the ensembles, writes
-ensembles.csv and the figure data, derives the presets, and gnuplot draws the figures as
-reports/make_report.py does.
+workflow's run_case.py (so each has its provenance.json), trade_report.py --new takes the ensembles, writes
+ensembles.csv and the figure data, derives the presets into a report of its own, and reports/make_report.py
+draws its figures and its page, which opens with the presets table.
 
     python3 -m tests.trade.toy_campaign DEM2D [--keep DIR]
 
     (from the repository root, with python/ on PYTHONPATH for the run-folder reader dem2d: the Makefile
     and CTest set it, docs/architecture.md "Outside the solver")
 
-Exit 0 when every assertion holds. Standard library only (and gnuplot).
+Exit 0 when every assertion holds. Needs gnuplot and the report assembler's python3-jinja2.
 """
 
 import argparse
@@ -21,12 +21,11 @@ import sys
 import tempfile
 from pathlib import Path
 
-from validation.shear import report_checks
+from reports import make_report
 from validation.trade import make_trade_scenes as mts
 from validation.trade import trade_ensembles as te
 from validation.trade import trade_stats as ts
 
-REPO = Path(__file__).resolve().parents[2]
 
 SCENES = "validation/shear/scenes"  # relative to the toy root, as in the repository (the scenes' discs_file paths)
 
@@ -57,16 +56,6 @@ def run_cases(root, dem2d):
     return len(order)
 
 
-def render(report, fig):
-    png = report / "figures" / (fig["id"].replace(".", "-") + ".png")
-    png.parent.mkdir(exist_ok=True)
-    variables = f"datadir='{report / fig['data']}'; outfile='{png}'"
-    run = subprocess.run(["gnuplot", "-e", variables, str(REPO / "reports/figures/preamble.gp"), str(REPO / fig["script"])],
-                         cwd=report, capture_output=True, text=True)
-    expect(run.returncode == 0 and png.exists() and png.stat().st_size > 0, f"figure {fig['id']}: gnuplot: {run.stderr}")
-    return png
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("dem2d")
@@ -79,9 +68,8 @@ def main():
         n = run_cases(root, str(Path(args.dem2d).resolve()))
         report = root / "report"
         report.mkdir(exist_ok=True)
-        report_checks.new_results(report / "results.json", "trade toy report", "toy")  # the report trade_report adds to
         run = subprocess.run([sys.executable, "-m", "validation.trade.trade_report", "--runs", str(root / "runs" / mts.TOY.campaign),
-                              "--report", str(report), "--scenes", str(scenes)], capture_output=True, text=True)
+                              "--report", str(report), "--scenes", str(scenes), "--new", "trade toy report"], capture_output=True, text=True)
         print(run.stdout, end="")
         # 3: written with failed checks (the toy's steps are not the solver's presets)
         expect(run.returncode in (0, 3), f"trade_report exit {run.returncode}: {run.stderr}")
@@ -117,8 +105,20 @@ def main():
         expect({f["id"] for f in figs} == {"trade.cs.dt.shift_vs_cost", "trade.cs.grains.shift_vs_cost", "trade.cs.velocity.shift_vs_cost",
                                            "trade.cs.dt.trend.shift_vs_cost", "trade.cs.velocity.trend.shift_vs_cost", "trade.order.order"},
                f"figures {[f['id'] for f in figs]}")
+        # a report of the trade study alone opens with its presets table, and says nothing of the paper's claims
+        expect(results["first_screen"] == ["trade.presets"], f"first_screen {results.get('first_screen')}")
+        tables = {t["id"]: t for t in section.get("tables", [])}
+        expect(set(tables) == {"presets", "shifts"}, f"tables {sorted(tables)}")
+        expect([r[0] for r in tables["presets"]["rows"]] == ["fast", "balanced", "reference"], f"presets {tables['presets']['rows']}")
+        expect("fast: dt_fraction" not in section["text"], "the presets are listed in the text as well as in their table")
+        page = subprocess.run([sys.executable, "-m", "reports.make_report", str(report)], capture_output=True, text=True)
+        expect(page.returncode == 0, f"make_report: {page.stderr}")
+        body = (report / "index.html").read_text().split("<body>", 1)[1].lstrip()
+        expect(body.startswith('<h2 id="first-table-trade-presets" class="first">Step presets'), f"the page opens with {body[:120]}")
+        expect("differ" not in body and "The paper's claims" not in body, "the trade report speaks of the paper's claims")
         for f in figs:
-            render(report, f)
+            png = report / "figures" / (make_report.file_safe(f["id"]) + ".png")
+            expect(png.is_file() and png.stat().st_size > 0, f"figure {f['id']} not drawn")
         print(f"toy_campaign: {n} cases, {len(rows)} ensemble rows, {len(figs)} figures, {cpu_sum:.1f} s CPU: ok")
     return 0
 

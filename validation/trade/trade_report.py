@@ -2,7 +2,7 @@
 """The speed/accuracy trade study's section, checks and figures, added to a report's results.json.
 
     python3 -m validation.trade.trade_report --runs runs/trade-study --report reports/latest
-            [--scenes validation/shear/scenes/trade-study]
+            [--scenes validation/shear/scenes/trade-study] [--new TITLE]
 
     (from the repository root, with python/ on PYTHONPATH for the run-folder reader dem2d: the Makefile
     and CTest set it, docs/architecture.md "Outside the solver")
@@ -11,7 +11,8 @@ Reads the campaign's scenes (their factors: make_trade_scenes.py) and runs, take
 of every knob setting (trade_ensembles.py, statistics in trade_stats.py), derives the step presets
 (trade_presets.py), writes REPORT/trade/ensembles.csv, the figure data (REPORT/trade/<knob>/shift.csv,
 REPORT/trade/order/order.csv) and merges the section "Speed and accuracy" into REPORT/results.json
-(reports/make_report.py renders it and its figures). Prints the preset table. Exit 0 when written and
+(reports/make_report.py renders it and its figures) with two tables: the presets (the first screen of a
+report of the trade study alone, --new) and the shifts. Prints the preset table. Exit 0 when written and
 every check passed (among them: solver/scene/step_presets.hpp agrees with the derived presets), 3
 when written with failed checks, 1 when the campaign has no completed case or there is no results.json.
 Standard library only.
@@ -24,7 +25,7 @@ import shutil
 import sys
 from pathlib import Path
 
-from validation.shear.report_checks import Checks
+from validation.shear.report_checks import Checks, new_results
 from validation.trade import make_trade_scenes as mts
 from validation.trade import trade_metrics as tm
 from validation.trade import trade_presets as tp
@@ -82,20 +83,58 @@ def write_figure_data(rows, out):
     return folders, folder
 
 
-def verdict_lines(rows):
-    """One line per knob setting: the verdict of each macroscopic measure, its shift / seed spread."""
-    lines = []
+PRESET_MEANING = {
+    "fast": "the largest step free in every macroscopic measure; it may trade the energy audit's precision",
+    "balanced": "the largest step free in every macroscopic measure whose energy audit stays within the shear campaigns' check: "
+                "the step the campaigns may use",
+    "reference": "the smallest step of the study: the one the others are measured against",
+}
+
+
+def presets_table(derived, rows, knobs, solver, why):
+    """The first screen of the trade report: each derived preset, its step beside step_presets.hpp's, its
+    cost, how far its macroscopic measures moved (the largest |shift| over the seed spread) and its energy audit."""
+    columns = (["preset", "dt / dt_crit", "in step_presets.hpp"] + [f"CPU s per run, {k}" for k in knobs]
+               + ["macroscopic measures against the reference (verdicts of the pairs)", "largest |shift| / seed spread"]
+               + [f"energy audit {k}: upper 95 % bound" for k in knobs] + ["what it is"])
+    table = []
+    for name in ("fast", "balanced", "reference"):
+        step = derived[name]
+        mine = [r for r in rows if r.knob in knobs and r.setting == step]
+        macro = [r for r in mine if r.kind == "macroscopic"]
+        verdicts = [r.verdict or "no interval" for r in macro]
+        moved = [(abs(r.shift) / r.spread, f"{r.knob} {r.measure}") for r in macro if r.spread and math.isfinite(r.spread)]
+        largest = max(moved, default=None)
+        audit = {r.knob: r.ci_high for r in mine if r.measure == "energy_residual"}
+        table.append([name, step, solver.get(name)] + [next((r.cost_s for r in mine if r.knob == k), None) for k in knobs]
+                     + [", ".join(f"{verdicts.count(v)} {v}" for v in dict.fromkeys(verdicts)) or "none",
+                        f"{largest[0]:.2f} ({largest[1]})" if largest else "-"]
+                     + [audit.get(k) for k in knobs] + [PRESET_MEANING[name]])
+    notes = "; ".join(f"{s} is not free: " + "; ".join(r) for s, r in why.items())
+    return {"id": "presets", "title": "Step presets derived from the seed ensembles (validation/trade/trade_presets.py)", "columns": columns,
+            "rows": table, "notes": (notes + ". " if notes else "") + "The rule and the ensembles: the section \"Speed and accuracy\"."}
+
+
+def shifts_table(rows):
+    """Per knob setting, each measure's shift against the knob's reference: shift [95 % interval] verdict (shift / seed spread)."""
+    measures = [m for m in tm.MACROSCOPIC + tm.DETERMINISTIC if any(r.measure == m for r in rows)]
+    table = []
     for knob in dict.fromkeys(r.knob for r in rows):
         for s in dict.fromkeys(r.setting for r in rows if r.knob == knob):
-            mine = [r for r in rows if r.knob == knob and r.setting == s and r.setting != r.reference]
+            mine = {r.measure: r for r in rows if r.knob == knob and r.setting == s and r.setting != r.reference}
             if not mine:
                 continue
-            parts = [f"{r.measure} {r.shift:+.3g} [{r.shift_ci_low:+.3g}, {r.shift_ci_high:+.3g}] {r.verdict}"
-                     + (f" ({r.shift / r.spread:+.2f} spread)" if r.kind == "macroscopic" and r.spread else "") for r in mine]
-            flag = "" if all(r.complete for r in mine) else " (not every seed completed)"
-            lines.append(f"- {knob} {s} vs {mine[0].reference} ({mine[0].seeds} seeds, {'paired' if mine[0].paired else 'unpaired, Welch'}, "
-                         f"{mine[0].cost_s:.3g} s CPU per run){flag}: " + "; ".join(parts))
-    return lines
+            first = next(iter(mine.values()))
+            cells = []
+            for m in measures:
+                r = mine.get(m)
+                cells.append("" if r is None else f"{r.shift:+.3g} [{r.shift_ci_low:+.3g}, {r.shift_ci_high:+.3g}] {r.verdict or ''}"
+                             + (f" ({r.shift / r.spread:+.2f} spread)" if r.kind == "macroscopic" and r.spread else ""))
+            table.append([knob, s, first.reference, first.seeds, "paired" if first.paired else "unpaired, Welch", first.cost_s,
+                          "yes" if all(r.complete for r in mine.values()) else "no"] + cells)
+    return {"id": "shifts", "title": "Shifts against the reference setting: shift [95 % interval] verdict (shift / seed spread)",
+            "columns": ["knob", "setting", "reference", "seeds", "pairs", "CPU s per run", "every seed completed"] + [tm.TEXT[m] for m in measures],
+            "rows": table}
 
 
 def order_lines(rows):
@@ -158,7 +197,7 @@ def preset_checks(ck, rows, derived, solver, knobs):
                            "shear-test issue check 4: below 1e-3 of the input (balanced is derived to meet it: trade_presets.audit_within)")
 
 
-def section_text(cases, rows, derived, why, solver, runs, report, scenes, knobs):
+def section_text(cases, rows, derived, solver, runs, report, scenes, knobs):
     seeds = sorted({c.seed for c in cases.values()})
     cpu, wall, n = campaign_cpu(scenes, runs)
     text = [
@@ -189,22 +228,21 @@ def section_text(cases, rows, derived, why, solver, runs, report, scenes, knobs)
         text.append(f"Runs without a result ({len(bad)}): " + ", ".join(f"{n} ({s}{': ' + r if r else ''})" for n, s, r in bad[:30])
                     + (" ..." if len(bad) > 30 else ""))
     text += inertial_lines(cases, runs)
-    text.append("Shifts against the reference setting (shift [95 % interval] verdict, and shift / seed spread):\n" + "\n".join(verdict_lines(rows)))
+    text.append("Shifts against the reference setting: the table \"Shifts against the reference setting\" above (every knob, setting and measure).")
     order = order_lines(rows)
     analytic = analytic_lines(report)
     text.append("What the step changes: the deterministic measures (ensemble means) against dt / dt_crit, with the observed order:\n"
                 + "\n".join(f"- {line}" for line in order or ["no data"])
                 + ("\nThe analytic integrator cases of this report: " + "; ".join(analytic) if analytic else ""))
-    text.append("Presets derived from the ensembles (validation/trade/trade_presets.py: reference = the smallest step; fast = the largest step "
-                "such that it and every smaller step completed on every seed and are indistinguishable from the reference in every macroscopic "
-                f"measure of {', '.join(knobs)} (the paired shift, or, where ten seeds' pairs are too wide to tell, the trend pooled over the "
-                "steps, knob <family>.dt.trend, and no bias shown by its pairs at 5 % / measures); balanced = the largest of those steps whose "
-                f"energy audit also stays within {ENERGY_BOUND:g} in every family (upper 95 % bound of the ensemble mean of the runs' largest residual)):\n"
-                + "\n".join(f"- {line}" for line in tp.table(derived, rows, knobs))
-                + "".join(f"\n- {s} is not free: " + "; ".join(r) for s, r in why.items()))
+    text.append("Presets (the table \"Step presets\" above and on the report's first screen; validation/trade/trade_presets.py): reference = "
+                "the smallest step; fast = the largest step such that it and every smaller step completed on every seed and are "
+                f"indistinguishable from the reference in every macroscopic measure of {', '.join(knobs)} (the paired shift, or, where ten "
+                "seeds' pairs are too wide to tell, the trend pooled over the steps, knob <family>.dt.trend, and no bias shown by its pairs at "
+                f"5 % / measures); balanced = the largest of those steps whose energy audit also stays within {ENERGY_BOUND:g} in every family "
+                "(upper 95 % bound of the ensemble mean of the runs' largest residual).")
     now, saved = tp.paper_saving(derived["fast"])
     step = tp.ms.COMMON['shear_dt_fraction']
-    text[-1] += (f"\n- The shear campaigns (validation/shear/make_scenes.py) run at dt_fraction {step}"
+    text[-1] += (f" The shear campaigns (validation/shear/make_scenes.py) run at dt_fraction {step}"
                  + (" = balanced: the cheapest step free in every macroscopic measure that also keeps the energy audit within the "
                     "campaigns' own check" if step == derived["balanced"] else f", not the derived balanced step {derived['balanced']}")
                  + f". The paper matrix's shear runs there (workflow/costs.json): {now:.0f} s CPU; at fast ({derived['fast']}) they would take "
@@ -220,8 +258,13 @@ def main():
     ap.add_argument("--report", required=True)
     ap.add_argument("--scenes", default=str(mts.STUDY.folder))
     ap.add_argument("--presets-header", default=str(tp.HEADER), help=argparse.SUPPRESS)
+    ap.add_argument("--new", metavar="TITLE", help="start REPORT/results.json: a report of the trade study alone, whose first screen "
+                                                   "is the presets table (reports/trade)")
     args = ap.parse_args()
     report, runs = Path(args.report), Path(args.runs)
+    if args.new:
+        report.mkdir(parents=True, exist_ok=True)
+        new_results(report / "results.json", args.new, "trade-study", first_screen=[f"{SECTION}.presets"])
     if not (report / "results.json").exists():
         print(f"trade_report: no {report}/results.json to add the section to (make report writes it)", file=sys.stderr)
         return 1
@@ -258,8 +301,9 @@ def main():
     derived, why = tp.derive(rows, sorted({r.setting for r in rows if r.knob in knobs}) or None, knobs)
     solver = tp.solver_presets(args.presets_header)
     preset_checks(ck, rows, derived, solver, knobs)
-    text = section_text(cases, rows, derived, why, solver, runs, report, args.scenes, knobs)
-    failed = ck.merge_into(report / "results.json", "Speed and accuracy", "\n\n".join(text))
+    text = section_text(cases, rows, derived, solver, runs, report, args.scenes, knobs)
+    tables = [presets_table(derived, rows, knobs, solver, why), shifts_table(rows)]
+    failed = ck.merge_into(report / "results.json", "Speed and accuracy", "\n\n".join(text), tables)
     print("trade_report: derived presets (validation/trade/trade_presets.py):")
     for line in tp.table(derived, rows, knobs):
         print("  " + line)
