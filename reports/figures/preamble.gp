@@ -45,3 +45,15 @@ set linetype 8 lc rgb "#000000" lw 1.5 dt 1       pt 2 ps 0.8
 set linetype cycle 8
 # The same as line styles, for scripts that prefer "ls N".
 do for [i=1:8] { set style line i lt i }
+
+# Helpers of the figure scripts (small multiples, few tics, series names "<grain>_<state>_<bc>_...").
+# nice(x): a round step (1, 2 or 5 x 10^n) near x; ticstep(lo, hi, n): the round step giving about n tics
+# on [lo, hi], so that tick labels never run into each other in a small panel.
+nice(x) = (x <= 0 ? 1 : (m_ = x / 10**floor(log10(x)), 10**floor(log10(x)) * (m_ < 1.5 ? 1 : m_ < 3.5 ? 2 : m_ < 7.5 ? 5 : 10)))
+ticstep(lo, hi, n) = nice(abs(hi - lo) / n)
+grain(s) = s[1:strstrt(s, "_") - 1]
+dense(s) = strstrt(s, "_dense") > 0
+cs(s) = strstrt(s, "_cs") > 0
+# the words of list `l` (space separated) whose grain is g, and the grains of `l` in order of appearance
+of_grain(l, g) = (r_ = "", sum [i_ = 1:words(l)] (grain(word(l, i_)) eq g ? (r_ = r_ . " " . word(l, i_), 0) : 0), r_)
+grains_of(l) = (r_ = "", sum [i_ = 1:words(l)] (strstrt(" " . r_ . " ", " " . grain(word(l, i_)) . " ") == 0 ? (r_ = r_ . " " . grain(word(l, i_)), 0) : 0), r_)

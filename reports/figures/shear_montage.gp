@@ -8,11 +8,7 @@ set datafile separator ','
 series = system("cat ".datadir."/series.txt")
 mode = system("cat ".datadir."/mode.txt")
 kPa_per_N = real(system("cat ".datadir."/kPa_per_N.txt"))
-grain(s) = s[1:strstrt(s, "_") - 1]
-dense(s) = strstrt(s, "dense") > 0
 colour(s) = grain(s) eq "Single" ? 8 : grain(s) eq "C3" ? 1 : grain(s) eq "C4" ? 3 : grain(s) eq "C5A" ? 2 : 5
-# a round tic step (1, 2 or 5 x 10^n) giving about 4 tics up to x
-nice(x) = (m = x / 10**floor(log10(x)), 10**floor(log10(x)) * (m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10))
 # the largest value of column c over the series, for the step of the stress axis
 cmax = 0
 do for [s in series] { stats datadir.'/'.s.'.csv' using 2 nooutput; if (STATS_max > cmax) { cmax = STATS_max } }
@@ -20,6 +16,9 @@ fmax = cmax
 cmax = 0
 do for [s in series] { stats datadir.'/'.s.'.csv' using 3 nooutput; if (STATS_max > cmax) { cmax = STATS_max } }
 nmax = cmax
+# the range of the layers' mean rotation: its tics at a round step, about 4 of them (a narrow panel)
+rlo = 0; rhi = 0
+do for [s in series] { stats datadir.'/'.s.'_layers.csv' using 3 nooutput; rlo = STATS_min < rlo ? STATS_min : rlo; rhi = STATS_max > rhi ? STATS_max : rhi }
 set tics font ",8"
 set xlabel font ",9" offset 0,0.5
 set ylabel font ",9" offset 1.5,0
@@ -54,6 +53,7 @@ set xlabel "mean x-displacement in the layer [mm]"
 set ylabel "layer height [mm]"
 plot for [s in series] datadir.'/'.s.'_layers.csv' using ($2*1e3):($1*1e3) with linespoints lc colour(s) dt 2-dense(s) pt 7 ps 0.5 notitle
 set xlabel "mean rotation in the layer [rad]"
+set xtics ticstep(rlo, rhi, 4)
 plot for [s in series] datadir.'/'.s.'_layers.csv' using 3:($1*1e3) with linespoints lc colour(s) dt 2-dense(s) pt 7 ps 0.5 notitle
 # the key panel: no axes, the series drawn outside the range so that only their key entries show
 unset xlabel

@@ -1,6 +1,7 @@
 """The shear report's figure data and tables (validation/shear/shear_figures.py) on a tiny synthetic
 campaign: the stress in kPa and tau/sigma_n beside the forces (montage, cases.csv), the force-chain
-pictures' lines from a contacts file, and both figures drawn by gnuplot from that data."""
+pictures' lines from a contacts file, the break map's positions (validation/shear/break_map.py), and the
+figures drawn by gnuplot from that data."""
 import csv
 import json
 import math
@@ -10,7 +11,8 @@ import unittest
 from pathlib import Path
 
 from dem2d.scene import Scene
-from validation.shear import shear_figures
+from validation.shear import break_map, shear_figures
+from validation.shear.report_checks import Checks
 from validation.shear.shear_metrics import load_runs
 
 REPO = Path(__file__).resolve().parents[2]
@@ -28,15 +30,15 @@ def normal_of(k, bc):
     return 10.0 if bc == "cs" else (0.2 if k < 3 else 4.0 + k)  # N: small at first in CV (no ratio there)
 
 
-def write_state(folder, discs):
-    with open(folder / "state_final.csv", "w") as f:
-        f.write(f"# dem2d disc state\n# periodic_width_m = {WIDTH!r}\n# wall top y_m = 0.003\n")
+def write_state(folder, discs, name="state_final.csv", time_s=0.02, images=None):
+    with open(folder / name, "w") as f:
+        f.write(f"# dem2d disc state\n# time_s = {time_s!r}\n# periodic_width_m = {WIDTH!r}\n# wall top y_m = 0.003\n")
         f.write("id,x,y,theta,vx,vy,omega,radius,cluster,sliding_work,x_image\n")
         for i, (x, y) in enumerate(discs):
-            f.write(f"{i},{x},{y},0,0,0,0,0.0003,{0 if i < 2 else -1},0,0\n")
+            f.write(f"{i},{x},{y},0,0,0,0,0.0003,{0 if i < 2 else -1},0,{(images or {}).get(i, 0)}\n")
 
 
-def write_run(root, name, bc):
+def write_run(root, name, bc, breakage_rate=None):
     folder = root / "runs" / name
     folder.mkdir(parents=True)
     grain, state = name.split("_")[:2]  # the test's own case names
@@ -51,9 +53,11 @@ def write_run(root, name, bc):
     (folder / "summary.json").write_text(json.dumps({"scene": f"elsewhere/{name}.toml", "name": name, "discs": 3,
                                                      "time_s": 0.01, "cpu_s": 1.0, "wall_s": 1.0}))
     with open(folder / "timeseries.csv", "w") as f:
-        f.write("step,time_s,floor_dx_m,floor_fx_N,floor_fy_N,top_fy_N,top_dy_m,sliding_work_per_area_J_m2,energy_residual_rel\n")
+        f.write("step,time_s,floor_dx_m,floor_fx_N,floor_fy_N,top_fy_N,top_dy_m,sliding_work_per_area_J_m2,energy_residual_rel"
+                + (",breakage_factor_paper_d50" if breakage_rate else "") + "\n")
         for k in range(ROWS):
-            f.write(f"{k},{1e-3 * k},{1e-4 * k},{-shear_of(k)},{-normal_of(k, bc)},10.0,{1e-6 * k},{10.0 * k},1e-5\n")
+            b = f",{1 + breakage_rate * max(0, k - 10)!r}" if breakage_rate else ""  # B = 1 up to row 10, then rising
+            f.write(f"{k},{1e-3 * k},{1e-4 * k},{-shear_of(k)},{-normal_of(k, bc)},10.0,{1e-6 * k},{10.0 * k},1e-5{b}\n")
     with open(folder / "layers_final.csv", "w") as f:
         f.write("layer,y_low_m,y_high_m,discs,mean_dx_m,mean_rotation_rad\n")
         for k in range(2):
@@ -145,6 +149,72 @@ class Campaign(unittest.TestCase):
                                    str(REPO / "reports/figures" / script)], capture_output=True, text=True, timeout=120)
             self.assertEqual(proc.returncode, 0, proc.stderr)
             self.assertGreater(png.stat().st_size, 1000)
+
+    def test_break_map_places_each_break_between_the_states_that_bracket_it(self):
+        # the preparation (the run's start, t = 0), a state at t = 0.01 s and the final one at t = 0.02 s; disc 2 moves
+        # right across the periodic seam (x_image 1 in the last state); breaks at t = 0.005 and 0.015 s
+        prep = self.root / "runs" / "C5A_dense"
+        prep.mkdir()
+        write_state(prep, [(0.0002, 0.001), (0.0008, 0.001), (0.0030, 0.0010)], time_s=0.5)  # its own clock: not the run's
+        folder = self.root / "runs" / "C5A_dense_cs_damage"
+        write_state(folder, [(0.0002, 0.001), (0.0008, 0.001), (0.0036, 0.0014)], name="state_t0.01.csv", time_s=0.01)
+        write_state(folder, [(0.0002, 0.001), (0.0008, 0.001), (0.0006, 0.0018)], time_s=0.02, images={2: 1})
+        with open(folder / "breakage_events.csv", "w") as f:
+            f.write("# dem2d breakage events\nstep,time_s,disc_id,cluster,cluster_type,criterion,sliding_work_J,threshold_J,"
+                    "max_bond_tension_N,max_bond_shear_N\n5,0.005,2,0,C5A,sliding_work,1,1,0,0\n15,0.015,2,0,C5A,sliding_work,1,1,0,0\n")
+        figs = break_map.break_map_data(load_runs(self.root / "runs"), self.out)
+        self.assertEqual([(bc, counts) for bc, _, counts in figs], [("cs", {"C5A": 2}), ("cv", {"C5A": 0})])
+        folder_cs = figs[0][1]
+        (x1, y1, dx1, t1), (x2, y2, dx2, t2) = read_data(folder_cs / "C5A_breaks.csv")
+        self.assertAlmostEqual(x1, 0.0033)                  # halfway from 3.0 mm to 3.6 mm
+        self.assertAlmostEqual(y1, 0.0012)
+        self.assertAlmostEqual(x2, 0.0001)                  # halfway from 3.6 mm to 4.6 mm (0.6 mm + one width): 4.1 mm, wrapped
+        self.assertAlmostEqual(y2, 0.0016)
+        self.assertAlmostEqual(dx1, 1e-4 * 5)               # floor_dx_m at t = 0.005 s (1e-4 m per ms)
+        self.assertAlmostEqual(dx2, 1e-4 * 15)
+        self.assertEqual((t1, t2), (0.005, 0.015))
+        self.assertEqual((folder_cs / "state_times.txt").read_text().split(), ["0.01"])
+        self.assertEqual(len(read_data(folder_cs / "C5A_discs.csv")), 3)
+        for _, data, _ in figs:                             # drawn, also with no break at all (cv)
+            png = self.root / f"break_map_{data.name}.png"
+            proc = subprocess.run(["gnuplot", "-e", f"datadir='{data}'; outfile='{png}'", str(REPO / "reports/figures/preamble.gp"),
+                                   str(REPO / "reports/figures/shear_break_map.gp")], capture_output=True, text=True, timeout=120)
+            self.assertEqual(proc.returncode, 0, proc.stderr)
+            self.assertGreater(png.stat().st_size, 1000)
+
+    def test_breakage_figures_with_B_minus_1_and_the_w0_axis_from_the_first_break(self):
+        # B - 1 spans 1e-4 .. 1e-1: the panels below B show it on a log axis; the W0 sweep's work axis starts at
+        # half the work of the first break (row 11: 110 J/m^2), not at the first positive work
+        root = self.root / "sweep"
+        for bc in ("cs", "cv"):
+            for w0, rate in (("1e6", 1e-2), ("1e7", 1e-4)):
+                write_run(root, f"C5A_dense_{bc}_damage_W0_{w0}", bc, breakage_rate=rate)
+            write_run(root, f"C3_loose_{bc}_damage", bc, breakage_rate=1e-3)
+        report = root / "report"
+        ck = Checks("shear", "test")
+        shear_figures.w0_sweep(ck, root / "runs", report / "shear", report)
+        self.assertEqual([c["verdict"] for c in ck.checks], ["pass", "pass"])  # a larger W0 breaks less
+        (fig,) = ck.figures
+        w0 = report / fig["data"]
+        (w_first, b_first), *_ = read_data(w0 / "C5A_dense_cs_damage_W0_1e6.csv")
+        self.assertEqual((w_first, b_first), (10.0, 1.0))                       # positive work only (a log axis)
+        breakage = shear_figures.breakage_data(load_runs(root / "runs"), report / "shear")
+        self.assertEqual((breakage / "series.txt").read_text().split(), ["C3_loose_cs_damage", "C3_loose_cv_damage"])
+        for script, data in (("w0_sweep.gp", w0), ("breakage_vs_work.gp", breakage)):
+            png = root / f"{script}.png"
+            proc = subprocess.run(["gnuplot", "-e", f"datadir='{data}'; outfile='{png}'",
+                                   str(REPO / "reports/figures/preamble.gp"), str(REPO / "reports/figures" / script)],
+                                  capture_output=True, text=True, timeout=120)
+            self.assertEqual(proc.returncode, 0, proc.stderr)
+            self.assertGreater(png.stat().st_size, 1000)
+        # the ranges the W0 sweep chose (its variables, printed after the script)
+        ranges = subprocess.run(["gnuplot", "-e", f"datadir='{w0}'; outfile='{root / 'x.png'}'", str(REPO / "reports/figures/preamble.gp"),
+                                 str(REPO / "reports/figures/w0_sweep.gp"), "-e", "print wlow, rows, bpos"],
+                                capture_output=True, text=True, timeout=120)
+        wlow, rows, bpos = (float(v) for v in ranges.stderr.split()[-3:])
+        self.assertAlmostEqual(wlow, 110.0 / 1e3 / 2)   # kJ/m^2: half the work of the first break
+        self.assertEqual(rows, 2)                       # B - 1 drawn
+        self.assertAlmostEqual(bpos, 1e-4)
 
     def test_a_run_folder_without_its_scene_is_named(self):
         # the cross-section comes from the run folder alone: a folder without scene.toml is refused, named

@@ -12,7 +12,7 @@ import subprocess
 from pathlib import Path
 
 from validation.claims import curves
-from validation.shear import make_scenes
+from validation.shear import break_map, make_scenes
 from validation.shear.shear_metrics import RATIO_FLOOR, load_runs, read_csv, read_meta, shear_cases, stresses
 
 REPO = Path(__file__).resolve().parents[2]
@@ -98,8 +98,10 @@ def w0_sweep(ck, runs_dir, out, report):
                    "a larger W0 never gives more breakage (a granular run is chaotic, so this is a trend over a decade, not a law per run)",
                    notes="final B: " + ", ".join(f"W0 {w:.0e}: {b:.4f}" for w, b in finals))
     ck.figure("shear.w0", "w0_sweep", "W0 calibration: breakage factor vs sliding work for W0 = 1e6 .. 1e8 J/m^3",
-              "C5A dense sample (quick geometry), constant stress (thick) and constant volume (thin). The paper chose W0 = 1e7 J/m^3 "
-              "by matching laboratory breakage (Zeghal, Hoteit), which is not in the text; this shows how the breakage rate follows W0.",
+              "C5A dense sample (quick geometry): constant stress (left) and constant volume (right), one colour per W0; top: B, bottom: "
+              "B - 1 on a log axis. The work axis (log) starts at half the work of the first break of any run: below it every curve is flat "
+              "on B = 1. The paper chose W0 = 1e7 J/m^3 by matching laboratory breakage (Zeghal, Hoteit), which is not in the text; this "
+              "shows how the breakage rate follows W0.",
               "reports/figures/w0_sweep.gp", str(folder.relative_to(report)))
 
 
@@ -255,8 +257,20 @@ def register(ck, runs, out, report, prep_rows, w0_runs=None, dem2d=None):
                   f"in four classes (up to {', '.join(f'{b:g}' for b in FORCE_CLASSES)} x the largest |F| of both pictures). The chains carry the "
                   "platen's load and the shear from the glued top discs down to the sawtooth.",
                   "reports/figures/shear_force_chains.gp", str(folder.relative_to(report)))
+    for bc, folder, counts in break_map.break_map_data(runs, out):
+        what = "constant stress" if bc == "cs" else "constant volume"
+        times = (folder / "state_times.txt").read_text().split()
+        ck.figure(f"shear.break_map_{bc}", "break_map", f"Where and when discs broke: the dense samples with damage, {what}",
+                  "One column per grain type. Top: the bed at the end (every disc grey) and each break (breakage_events.csv) at the position "
+                  "of its disc when it broke, coloured by the shear displacement then; the position is interpolated in time between the disc "
+                  f"states that bracket the break (the start, t = {', '.join(times) or '-'} s and the end: validation/shear/break_map.py). "
+                  "Bottom: the height of each break against the shear displacement. The sawtooth is at y = 0. Breaks: "
+                  + ", ".join(f"{g} {n}" for g, n in counts.items()) + ".",
+                  "reports/figures/shear_break_map.gp", str(folder.relative_to(report)))
     folder = breakage_data(runs, out)
     ck.figure("shear.breakage", "breakage_vs_work", "Breakage factor vs sliding work per unit area (cf. paper Figure 4)",
               "The paper's breakage factor B = D50i / D50f (mass-weighted mean of minimum caliper widths) against the Eq. 2 sliding work "
-              "per unit area, for every damage case (W0 = 1e7 J/m^3). Dashed: loose, solid: dense; thick: constant stress, thin: constant volume.",
+              "per unit area, for every damage case (W0 = 1e7 J/m^3), one column per grain type; top: B, bottom: B - 1 on a log axis (a run "
+              "that breaks a few discs, as under constant stress, lies flat on B = 1 above and shows below). Blue: constant stress, "
+              "vermillion: constant volume; solid: dense, dashed: loose.",
               "reports/figures/breakage_vs_work.gp", str(folder.relative_to(report)))

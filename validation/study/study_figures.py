@@ -11,6 +11,9 @@ from validation.claims import curves as pc  # B(W), interpolation and the matrix
 
 HERE = Path(__file__).resolve().parent
 FIGURES = HERE / "figures"
+# how breakage_band.gp codes the curves (the captions say it)
+BREAKAGE_CODING = ("One column per grain type; top: B, bottom: B - 1 on a log axis. Blue: constant stress, vermillion: constant "
+                   "volume; solid: dense, dashed: loose; shaded: the lowest to the highest seed.")
 
 
 def grid_band(curves, n=60):
@@ -95,7 +98,7 @@ def paper_figures(groups, config, report):
     damage_roles = [f"{g}_{s}_{b}_damage" for g in pc.GRAINS for s in pc.STATES for b in pc.BCS]
     if breakage_figure(groups, config, data / "fig4", damage_roles):
         figs.append(("fig4", "Breakage factor vs sliding work per unit area (cf. Figure 4)",
-                     "Every damage case of the configuration: B (paper D50) against the Eq. 2 sliding work per unit area. Thick: CS, thin: CV; dashed: loose.",
+                     "Every damage case of the configuration: B (paper D50) against the Eq. 2 sliding work per unit area. " + BREAKAGE_CODING,
                      FIGURES / "breakage_band.gp", data / "fig4"))
     for bc in pc.BCS:
         for damage in ("nodamage", "damage"):
@@ -106,9 +109,9 @@ def paper_figures(groups, config, report):
                              "Shear force and " + ("dilation" if bc == "cs" else "normal force") + " vs shear displacement; mean displacement and rotation per layer at the end.",
                              FIGURES / "montage_band.gp", sub))
     if breakage_figure(groups, config, data / "fig9", [f"{g}_{s}_{b}_damage" for g in ("C3", "C4", "C5A") for s in pc.STATES for b in pc.BCS]):
-        figs.append(("fig9", "Breakage by cluster type (cf. Figure 9)", "C3, C4 and C5A: the paper's claim is that the more angular C5A breaks more at equal work.",
+        figs.append(("fig9", "Breakage by cluster type (cf. Figure 9)", "C3, C4 and C5A: the paper's claim is that the more angular C5A breaks more at equal work. " + BREAKAGE_CODING,
                      FIGURES / "breakage_band.gp", data / "fig9"))
     if breakage_figure(groups, config, data / "fig10", [f"{g}_dense_{b}_damage" for g in pc.GRAINS for b in pc.BCS]):
-        figs.append(("fig10", "Dense media: breakage at a decreasing rate? (cf. Figure 10)", "Dense samples, CS thick and CV thin.",
+        figs.append(("fig10", "Dense media: breakage at a decreasing rate? (cf. Figure 10)", "Dense samples. " + BREAKAGE_CODING,
                      FIGURES / "breakage_band.gp", data / "fig10"))
     return render(figs, report)
