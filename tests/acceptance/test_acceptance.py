@@ -50,7 +50,7 @@ class LammpsSubset(unittest.TestCase):
         work = {r["spec"]["id"]: r for r in closest["drag_sliding_work"].checks}
         self.assertEqual(work["sliding_work"]["verdict"], "fail")
         self.assertTrue(5e-5 < work["sliding_work"]["error"] < 1.2e-4, work["sliding_work"])
-        self.assertEqual(work["friction_dissipation"]["verdict"], "refused")
+        self.assertEqual(work["friction_dissipation"]["verdict"], "not tested")
         self.assertIn("energy ledger", work["friction_dissipation"]["reason"])
         off_work = {r["spec"]["id"]: r for r in off["drag_sliding_work"].checks}
         self.assertEqual(off_work["sliding_work"]["verdict"], "pass", off_work["sliding_work"])

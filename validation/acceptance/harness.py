@@ -134,13 +134,13 @@ def run_case(case, adapter, work):
             runs = _runs_of(check)
             reason = next((f"run {r}: {refusals[r]}" for r in runs if r in refusals), None)
         if reason:
-            res.update({"verdict": "refused", "pass": False, "reason": reason})
+            res.update({"verdict": "not tested", "pass": False, "reason": reason})
             results.append(res)
             continue
         try:
             measured, reference, tol = evaluate(check, ctx)
         except measures.NotMeasurable as e:
-            res.update({"verdict": "refused", "pass": False, "reason": str(e)})
+            res.update({"verdict": "not tested", "pass": False, "reason": str(e)})
             results.append(res)
             continue
         err, ok = verdict(check["mode"], measured, reference, tol)

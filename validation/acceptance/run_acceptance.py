@@ -1,8 +1,8 @@
 """`make acceptance SOLVER=NAME`: the acceptance cases (validation/acceptance/cases/) run through a solver's
 adapter, beside dem2d through its own, into reports/acceptance/NAME/ (results.json in the project's results
-schema, docs/schemas/results.schema.json, and index.html): per check the closed form, the tolerance, dem2d's
+schema, docs/schemas/results.schema.json, and index.html through the shared templates, reports/acceptance_page.py): per check the closed form, the tolerance, dem2d's
 value, the solver's value under the adapter's mapping and under each other mapping variant, and the verdicts;
-the refused cases and checks with their reasons; the mapping and every mismatch it could not remove.
+the cases and checks the solver cannot run (verdict "not tested", reports/vocabulary.py) with their reasons; the mapping and every mismatch it could not remove.
 
     python3 -m validation.acceptance.run_acceptance --solver lammps [--dem2d build/bin/dem2d]
         [--out reports/acceptance/lammps] [--work build/acceptance] [--cases ID ...] [--variants NAME,...]
@@ -18,10 +18,9 @@ import sys
 import tempfile
 from pathlib import Path
 
-from reports import results_schema
+from reports import acceptance_page, results_schema
 from validation.acceptance import harness, lammps_mapping, spec
 from validation.acceptance.dem2d_adapter import Dem2dAdapter
-from validation.acceptance.report_html import write_index
 
 SECTION = {"id": "acceptance", "title": "Acceptance of another solver: the analytic contact-law cases",
            "text": "Each case is a solver-neutral spec (validation/acceptance/cases/): the scene in dem2d's keys, the probes, the "
@@ -52,7 +51,7 @@ def check_rows(cases, primary, dem2d_res, variants):
         d = by_id(dem2d_res) if dem2d_res else {}
         vs = {name: by_id(res) for name, res in variants.items()}
         if pr.refused:
-            rows.append(_row(c, {"id": "case", "title": c.title, "mode": "info", "unit": "-"}, {"verdict": "refused", "reason": pr.refused},
+            rows.append(_row(c, {"id": "case", "title": c.title, "mode": "info", "unit": "-"}, {"verdict": "not tested", "reason": pr.refused},
                              pr, None, {}))
             continue
         for r in pr.checks:
@@ -66,7 +65,7 @@ def _num(x):
 
 
 def _row(case, k, r, pr, d, variants):
-    verdict = r.get("verdict", "refused")
+    verdict = r.get("verdict", "not tested")
     row = {"id": f"acceptance.{case.id}.{k['id']}", "section": "acceptance", "case": f"acceptance.{case.id}", "kind": "closed form",
            "title": k.get("title", ""), "measured": _num(r.get("measured")), "reference": _num(r.get("reference")), "unit": k.get("unit", "-"),
            "tolerance": _num(r.get("tolerance")), "tolerance_mode": k.get("mode", "info"), "error": _num(r.get("error")),
@@ -76,7 +75,7 @@ def _row(case, k, r, pr, d, variants):
            "mismatches": pr.mismatches}
     if d is not None:
         row["dem2d_measured"], row["dem2d_verdict"] = _num(d.get("measured")), d.get("verdict")
-    row["variants"] = {n: {"measured": _num(v.get("measured")) if v else None, "verdict": v.get("verdict") if v else "not run",
+    row["variants"] = {n: {"measured": _num(v.get("measured")) if v else None, "verdict": v.get("verdict") if v else "not tested",
                            "notes": (v or {}).get("reason", "")} for n, v in variants.items()}
     return row
 
@@ -165,7 +164,7 @@ def main(argv=None):
         raise SystemExit("acceptance: results.json does not follow the schema: " + "; ".join(problems[:5]))
     out.mkdir(parents=True, exist_ok=True)
     (out / "results.json").write_text(json.dumps(results, indent=1) + "\n")
-    write_index(out / "index.html", results)
+    (out / "index.html").write_text(acceptance_page.html(results), encoding="utf-8")
     counts = {}
     for r in rows:
         counts[r["verdict"]] = counts.get(r["verdict"], 0) + 1
