@@ -21,6 +21,13 @@ def _count(verdicts):
     return f"{judged.count('pass')} / {len(judged)}" if judged else "-"
 
 
+def summary(verdicts):
+    """'65 checks: 36 pass, 8 fail, 18 info, 3 not tested': every row of an acceptance report is a check of a
+    closed form, also one the solver cannot run (not tested), never a claim of the paper."""
+    found = vocabulary.counts(verdicts)
+    return render.plural(sum(found.values()), "check") + ": " + ", ".join(f"{n} {v}" for v, n in found.items())
+
+
 def view(results):
     s = results["solver"]
     variants = list(s.get("variants", {}))
@@ -45,7 +52,7 @@ def view(results):
     verdicts = [c["verdict"] for c in checks] + [c.get("dem2d_verdict") for c in checks if c.get("dem2d_verdict")]
     return {"title": results["title"], "generated_utc": results["generated_utc"], "solver": s, "variants": variants,
             "intro": results["sections"][0]["text"] if results["sections"] else "", "per_case": per_case, "checks": rows,
-            "summary": vocabulary.counts_text(c["verdict"] for c in checks), "legend": render.legend(verdicts),
+            "summary": summary(c["verdict"] for c in checks), "legend": render.legend(verdicts),
             "provenance": results.get("provenance", []), "refused_cases": results.get("refused_cases", []),
             "comparison": [dict(c, adapter=format_value(c.get("adapter")), dem2d_validate=format_value(c.get("dem2d_validate")),
                                 relative_difference=format_value(c.get("relative_difference")))

@@ -63,6 +63,16 @@ class VocabularyTest(unittest.TestCase):
             new_results(path, "t", "p")
             self.assertEqual(ck.merge_into(path, "S", "text"), ["c.v"])   # a violated invariant is a failure, a "differs" is not
 
+    def test_an_acceptance_report_counts_checks_not_claims(self):
+        from reports import acceptance_page
+        results = json.loads((ROOT / "reports" / "acceptance" / "lammps" / "results.json").read_text())
+        self.assertEqual(results_schema.validate(results), [])
+        verdicts = [c["verdict"] for c in results["checks"]]
+        summary = acceptance_page.view(results)["summary"]
+        self.assertTrue(summary.startswith(f"{len(verdicts)} checks: "), summary)
+        self.assertIn(f"{verdicts.count('not tested')} not tested", summary)
+        self.assertNotIn("claim", summary)
+
     def test_report_verdict_fails_on_fail_and_violated_only(self):
         example = json.loads((ROOT / "reports" / "example" / "results.json").read_text())
         with tempfile.TemporaryDirectory() as tmp:
