@@ -45,7 +45,8 @@ def synthetic_study(folder):
     from validation.study import study_html
     claims = load_claims()
     order = ["base", "W0_2p5e6", "scale1_tall"]
-    configurations = {"base": {"W0": 1e7}, "W0_2p5e6": {"W0": 2.5e6, "varies": ["W0"]}, "scale1_tall": {"W0": 1e7, "varies": ["size_scale"]}}
+    configurations = {"base": {"W0": 1e7, "size_scale": 2}, "W0_2p5e6": {"W0": 2.5e6, "size_scale": 2, "varies": ["W0"]},
+                      "scale1_tall": {"W0": 1e7, "size_scale": 1, "varies": ["size_scale"]}}
     rows = []
     for k, (cid, c) in enumerate(claims.items()):
         for j, config in enumerate(order):
