@@ -12,7 +12,7 @@ import subprocess
 from pathlib import Path
 
 from validation.claims import curves
-from validation.shear import break_map, make_scenes
+from validation.shear import break_map, make_scenes, shear_micromechanics
 from validation.shear.shear_metrics import RATIO_FLOOR, load_runs, read_csv, read_meta, shear_cases, stresses
 
 REPO = Path(__file__).resolve().parents[2]
@@ -267,6 +267,8 @@ def register(ck, runs, out, report, prep_rows, w0_runs=None, dem2d=None):
                   "Bottom: the height of each break against the shear displacement. The sawtooth is at y = 0. Breaks: "
                   + ", ".join(f"{g} {n}" for g, n in counts.items()) + ".",
                   "reports/figures/shear_break_map.gp", str(folder.relative_to(report)))
+    if dem2d:  # q/p, coordination, fabric, shear-zone thickness (docs/micromechanics.md)
+        shear_micromechanics.add_micromechanics(ck, runs, out, report, dem2d)
     folder = breakage_data(runs, out)
     ck.figure("shear.breakage", "breakage_vs_work", "Breakage factor vs sliding work per unit area (cf. paper Figure 4)",
               "The paper's breakage factor B = D50i / D50f (mass-weighted mean of minimum caliper widths) against the Eq. 2 sliding work "
