@@ -118,7 +118,7 @@ class ReportLayoutTest(unittest.TestCase):
         m = self.measured["trade"]["first_screen"][0]
         self.assertEqual(m["rows"], 3)   # fast, balanced, reference
         html = self.pages["trade"].read_text(encoding="utf-8").split("<body>", 1)[1]
-        self.assertNotIn("differ", html.lower())
+        self.assertNotRegex(html.lower(), r"\bdiffers?\b")   # the verdict word ("the per-seed differences" is statistics)
         self.assertNotIn("The paper's claims", html)
 
     def test_the_paper_report_order(self):
