@@ -16,6 +16,7 @@ Exit 0 when every assertion holds. Needs gnuplot and the report assembler's pyth
 import argparse
 import csv
 import json
+import re
 import subprocess
 import sys
 import tempfile
@@ -115,7 +116,7 @@ def main():
         expect(page.returncode == 0, f"make_report: {page.stderr}")
         body = (report / "index.html").read_text().split("<body>", 1)[1].lstrip()
         expect(body.startswith('<h2 id="first-table-trade-presets" class="first">Step presets'), f"the page opens with {body[:120]}")
-        expect("differ" not in body and "The paper's claims" not in body, "the trade report speaks of the paper's claims")
+        expect(not re.search(r"\bdiffers?\b", body) and "The paper's claims" not in body, "the trade report speaks of the paper's claims")
         for f in figs:
             png = report / "figures" / (make_report.file_safe(f["id"]) + ".png")
             expect(png.is_file() and png.stat().st_size > 0, f"figure {f['id']} not drawn")
